@@ -164,10 +164,10 @@ def _codes(value: Any, key: str, where: _Where) -> tuple[str, ...]:
 
 def known_codes() -> set[str]:
     from shaderlab.compiler import GLSLANG_CODES
-    from shaderlab.lint import RULES
+    from shaderlab.lint import all_rules
     from shaderlab.noqa import NOQA_CODES
 
-    return {*GLSLANG_CODES, *RULES, *NOQA_CODES}
+    return {*GLSLANG_CODES, *all_rules(), *NOQA_CODES}
 
 
 def _per_file(value: Any, where: _Where) -> tuple[tuple[str, tuple[str, ...]], ...]:

@@ -29,9 +29,11 @@ from shaderlab.glslang_lib import (
     Glslang,
     ProgramLogs,
     ShaderLog,
+    in_background,
     isolated,
     load,
     run_parallel,
+    wait_for_background,
     worker_count,
 )
 from shaderlab.stages import Stage
@@ -173,12 +175,23 @@ _VERSION_LINE = re.compile(rb"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(core|compat
                            re.MULTILINE)
 
 
-def prepare_symbol_tables(compiler: Compiler, sources: Iterable[bytes]) -> None:
+def prepare_symbol_tables_soon(compiler: Compiler, sources: Iterable[bytes]) -> None:
+    """prepare_symbol_tables on a background thread (glslang_lib.in_background): lint starts it
+    as soon as it has read the files, and imports its rules meanwhile (~25 ms of glslang's work
+    that no longer waits for Python, nor Python for it)."""
+    wanted = list(sources)
+    in_background(lambda: prepare_symbol_tables(compiler, wanted, wait=False))
+
+
+def prepare_symbol_tables(compiler: Compiler, sources: Iterable[bytes], wait: bool = True) -> None:
     """Build glslang's built-in symbol tables here, for the versions ``sources`` declare, before
     forking children that compile them: otherwise each child builds its own (~25 ms each, the
     cost of a first compile). Only a fixed ``void main() {}`` is compiled in this process, never
-    a user's shader, so a crash stays isolated in the children."""
+    a user's shader, so a crash stays isolated in the children. Tables that a background
+    preparation built already cost a trivial compile each."""
     assert compiler.library is not None
+    if wait:
+        wait_for_background()
     glslang = load(compiler.library)
     for number, profile in sorted(symbol_table_versions(sources)):
         header = b"" if (number, profile) == (DEFAULT_VERSION, "") else \

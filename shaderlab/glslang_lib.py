@@ -208,6 +208,31 @@ def load(path: str) -> Glslang:
 T = TypeVar("T")
 R = TypeVar("R")
 
+# Threads started by in_background, joined before any fork and before any foreground compile.
+_BACKGROUND: list[threading.Thread] = []
+
+
+def in_background(work: Callable[[], object]) -> None:
+    """Start ``work`` (foreign calls, which release the GIL) on a thread while Python goes on,
+    e.g. building glslang's symbol tables while lint imports its rules. Whatever it fails at,
+    the foreground meets again and reports (a library that cannot load, a crash isolated there).
+    Forks and foreground compiles wait for it (wait_for_background): forking a running thread
+    is unsafe, and the first use of the library must happen on one thread (see run_parallel)."""
+    def quietly() -> None:
+        try:
+            work()
+        except Exception:  # noqa: BLE001 - the foreground repeats the work and reports it
+            pass
+
+    thread = threading.Thread(target=quietly, name="shaderlab-background", daemon=True)
+    _BACKGROUND.append(thread)
+    thread.start()
+
+
+def wait_for_background() -> None:
+    while _BACKGROUND:
+        _BACKGROUND.pop().join()
+
 
 def run_parallel(work: Callable[[T], R], jobs: Sequence[T], workers: int) -> list[R]:
     """``work`` over ``jobs`` on up to ``workers`` threads, results in job order.
@@ -218,6 +243,7 @@ def run_parallel(work: Callable[[T], R], jobs: Sequence[T], workers: int) -> lis
     results: list[R | None] = [None] * len(jobs)
     if not jobs:
         return []
+    wait_for_background()
     results[0] = work(jobs[0])
     pending = list(range(len(jobs) - 1, 0, -1))  # popped from the end: job order
     failures: list[BaseException] = []
@@ -258,6 +284,7 @@ def isolated_each(computes: Sequence[Callable[[], T]]) -> list[T | None]:
     work, not only glslang's, runs on every core); as ``isolated``, None where a child died.
     Without fork, with other threads running, or in such a child already, they run here one
     after the other."""
+    wait_for_background()
     if not hasattr(os, "fork") or threading.active_count() > 1 or _CHILD_OF:
         return [compute() for compute in computes]
     children = [_start_child(compute, len(computes)) for compute in computes]

@@ -3,8 +3,9 @@ the rules, and return every finding as a Diagnostic.
 
 Files with the same stem in one folder (``phong.vert`` + ``phong.frag``) form a program and are
 also linked; a partner on disk that was not named (pre-commit passes only changed files) is
-linked too, but findings are reported only for the files asked for. Rules are plug-ins in ``RULES`` (keyed by code); each gets a FileContext with the
-file and the other stages of its program. Shaderlab's own codes:
+linked too, but findings are reported only for the files asked for. Rules are plug-ins in
+``RULES`` (keyed by code, see all_rules); each gets a FileContext with the file and the other
+stages of its program. Shaderlab's own codes:
 
 =======  ========  ===========================================================================
 code     severity  meaning
@@ -154,15 +155,32 @@ class InterfaceRule:
         return [d for d in context.interface_findings if d.code == self.code]
 
 
-RULES: dict[str, Rule] = {}
+_REGISTERED: dict[str, Rule] = {}
+if TYPE_CHECKING:
+    RULES: dict[str, Rule]  # every rule (module __getattr__ below loads the families first)
 
 
 def register_rule(rule: Rule) -> Rule:
     """Add a rule to RULES; codes and names are unique because SARIF and configs key on them."""
-    if rule.code in RULES or any(other.name == rule.name for other in RULES.values()):
+    if rule.code in _REGISTERED or any(other.name == rule.name for other in _REGISTERED.values()):
         raise ValueError(f"rule {rule.code} ({rule.name}) is already registered")
-    RULES[rule.code] = rule
+    _REGISTERED[rule.code] = rule
     return rule
+
+
+def all_rules() -> dict[str, Rule]:
+    """Every registered rule, keyed by code: issue 4's families (shaderlab.rules) register
+    themselves when first imported. They are imported here, on first use, not with this module:
+    lint_paths loads them while glslang builds its symbol tables on another thread."""
+    import shaderlab.rules  # noqa: F401
+
+    return _REGISTERED
+
+
+def __getattr__(name: str) -> object:
+    if name == "RULES":  # ``from shaderlab.lint import RULES``: every rule, loaded on first use
+        return all_rules()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 register_rule(InterfaceRule("SL101", "unfed-fragment-input", Severity.ERROR,
@@ -185,15 +203,15 @@ def lint_paths(
     paths: Sequence[str],
     stage: Stage | None = None,
     compiler: Compiler | None = None,
-    rules: Mapping[str, Rule] = RULES,
+    rules: Mapping[str, Rule] | None = None,
     *,
     driver: bool = False,
     config: Config | None = None,
 ) -> LintResult:
     """Lint ``paths``. Each file's [tool.shaderlab] (shaderlab.config) is found by walking up from
-    it unless ``config`` is given; ``driver`` also compiles with the GL driver (SL801-SL803)."""
+    it unless ``config`` is given; ``driver`` also compiles with the GL driver (SL801-SL803);
+    ``rules``: all_rules() when not given."""
     from shaderlab.config import config_for, extensions
-    from shaderlab.noqa import apply_suppressions
 
     try:
         configs_of_paths = [config or config_for(Path(name)) for name in paths]
@@ -212,14 +230,34 @@ def lint_paths(
             problems.append(error)
     if not files:
         return LintResult([], problems, [])
+    compiler = compiler or find_compiler()
+    if compiler.library:
+        from shaderlab.glslang_batch import prepare_symbol_tables_soon
+        from shaderlab.glslang_lib import wait_for_background
+
+        prepare_symbol_tables_soon(compiler, (f.text.encode() for f in files))
+        try:  # meanwhile, here: the rules and the rest of lint's modules load
+            found = _lint_loaded(files, compiler, rules, configs, driver)
+        finally:
+            wait_for_background()
+    else:
+        found = _lint_loaded(files, compiler, rules, configs, driver)
+    return LintResult(found, problems, [f.path for f in files])
+
+
+def _lint_loaded(files: Sequence[ShaderFile], compiler: Compiler, rules: Mapping[str, Rule] | None,
+                 configs: Mapping[Path, Config], driver: bool) -> list[Diagnostic]:
+    """lint_paths once the files are read: their findings (and their partners'), sorted."""
+    from shaderlab.noqa import apply_suppressions
+
     # pre-commit passes only the changed files: phong.frag alone is still linked with the
     # phong.vert beside it, but only the files asked for are reported on.
     asked = {str(f.path): f for f in files}
     # A rule no file's configuration selects is not run (and without AST rules, no AST is read).
-    rules = {code: rule for code, rule in rules.items()
+    rules = {code: rule for code, rule in (all_rules() if rules is None else rules).items()
              if any(c.enabled(code, str(path)) for path, c in configs.items())}
-    found = lint_files([*files, *find_partners(files)], compiler or find_compiler(), rules,
-                       configs=configs, driver=driver)
+    found = lint_files([*files, *find_partners(files)], compiler, rules, configs=configs,
+                       driver=driver)
     by_path = {str(path): c for path, c in configs.items()}
 
     def enabled(code: str, path: str) -> bool:
@@ -227,7 +265,7 @@ def lint_paths(
 
     reported = [d for d in found if d.path in asked and enabled(d.code, d.path)]
     diagnostics = apply_suppressions(reported, {p: f.text for p, f in asked.items()}, enabled)
-    return LintResult(sorted(diagnostics, key=Diagnostic.sort_key), problems, [f.path for f in files])
+    return sorted(diagnostics, key=Diagnostic.sort_key)
 
 
 def find_partners(files: Sequence[ShaderFile]) -> list[ShaderFile]:
@@ -484,6 +522,3 @@ def _find_global(file: ShaderFile, name: str) -> Declaration | None:
     return next((d for d in file.declarations
                  if d.name == name or (d.is_block and d.type_name == name)), None)
 
-
-# Issue 4's rule families register themselves on import (after RULES and FileContext exist).
-import shaderlab.rules  # noqa: F401

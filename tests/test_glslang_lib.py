@@ -26,7 +26,7 @@ from shaderlab.compiler import (
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ShaderlabError, ToolError
 from shaderlab.glslang_batch import check_in_process
-from shaderlab.glslang_lib import isolated, library_next_to, load, run_parallel
+from shaderlab.glslang_lib import in_background, isolated, library_next_to, load, run_parallel
 from shaderlab.glslang_process import check_with_processes
 from shaderlab.lint import ShaderFile, group_programs, lint_paths, load_shader
 from shaderlab.stages import SHADER_EXTENSIONS, Stage
@@ -220,6 +220,26 @@ def test_isolated_returns_the_childs_result_or_none_when_it_dies() -> None:
         os.kill(os.getpid(), signal.SIGSEGV)
 
     assert isolated(crash) is None
+
+
+def test_a_fork_waits_for_the_background_and_its_failure_stays_quiet() -> None:
+    import threading
+    import time
+
+    finished: list[str] = []
+
+    def slow() -> None:
+        time.sleep(0.2)
+        finished.append("slow")
+
+    def broken() -> None:
+        raise OSError("the foreground meets this again and reports it")
+
+    in_background(slow)
+    in_background(broken)
+    # isolated forks only once no other thread runs: in the child, the list shows the work done
+    assert isolated(lambda: list(finished)) == ["slow"]
+    assert threading.active_count() == 1
 
 
 def test_process_backend_on_request(monkeypatch: pytest.MonkeyPatch) -> None:

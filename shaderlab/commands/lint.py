@@ -8,8 +8,7 @@ from pathlib import Path
 from shaderlab.compiler import GLSLANG_CODES
 from shaderlab.diagnostics import Severity
 from shaderlab.errors import EXIT_FINDINGS, EXIT_OK, EXIT_USAGE, UsageError
-from shaderlab.lint import RULES, LintResult, lint_paths
-from shaderlab.noqa import NOQA_CODES
+from shaderlab.lint import LintResult, all_rules, lint_paths
 from shaderlab.report.lint_formats import FORMATS, LintReport, RuleInfo
 from shaderlab.stages import Stage, parse_stage_name
 
@@ -37,9 +36,11 @@ def _stage(name: str) -> Stage:
 
 
 def rule_catalog() -> dict[str, RuleInfo]:
+    from shaderlab.noqa import NOQA_CODES
+
     catalog = {code: RuleInfo(code, name, severity, summary)
                for code, (name, severity, summary) in GLSLANG_CODES.items()}
-    catalog.update({code: RuleInfo(code, r.name, r.severity, r.summary) for code, r in RULES.items()})
+    catalog.update({code: RuleInfo(code, r.name, r.severity, r.summary) for code, r in all_rules().items()})
     catalog.update({code: RuleInfo(code, name, severity, summary)
                     for code, (name, severity, summary) in NOQA_CODES.items()})
     return catalog
