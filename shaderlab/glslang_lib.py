@@ -221,7 +221,7 @@ def in_background(work: Callable[[], object]) -> None:
     def quietly() -> None:
         try:
             work()
-        except Exception:  # noqa: BLE001 - the foreground repeats the work and reports it
+        except Exception:  # noqa: BLE001, S110 - the foreground repeats the work and reports it
             pass
 
     thread = threading.Thread(target=quietly, name="shaderlab-background", daemon=True)

@@ -26,7 +26,13 @@ from shaderlab.compiler import (
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ShaderlabError, ToolError
 from shaderlab.glslang_batch import check_in_process
-from shaderlab.glslang_lib import in_background, isolated, library_next_to, load, run_parallel
+from shaderlab.glslang_lib import (
+    in_background,
+    isolated,
+    library_next_to,
+    load,
+    run_parallel,
+)
 from shaderlab.glslang_process import check_with_processes
 from shaderlab.lint import ShaderFile, group_programs, lint_paths, load_shader
 from shaderlab.stages import SHADER_EXTENSIONS, Stage
