@@ -17,7 +17,7 @@ import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from shaderlab.stages import Stage
 
@@ -29,7 +29,6 @@ LABELS = frozenset({
     "Condition", "true case", "false case", "Loop Condition", "Loop Body",
     "Loop Terminal Expression", "default:",  # not "Function Parameters:": it holds its own
 })
-_SYMBOL = re.compile(r"^'(?P<name>[^']*)' \((?P<type>.*)\)$")
 _VERSION = re.compile(r"^Shader version: (\d+)", re.MULTILINE)
 
 
@@ -122,19 +121,14 @@ def _derive(text: str) -> tuple[str | None, str, str]:
     return None, tail, head
 
 
-def _split_body(body: str) -> tuple[str, str]:
-    symbol = _SYMBOL.match(body)
-    if symbol:
-        return f"'{symbol['name']}'", symbol["type"].strip()
-    head, paren, tail = body.partition(" (")
-    if paren and tail.endswith(")"):
-        return head.strip(), tail[:-1].strip()
-    return body.strip(), ""
-
-
-# "0:LINE" then two spaces per depth, or "0:?" then one space and the same; one regex over the
-# whole print (an AST has tens of thousands of lines per lint run: no per-line Python scanning).
-_NODE_LINE = re.compile(r"^\d+:(?:(\d+)|\? )( *)(\S[^\n]*?) *$", re.MULTILINE)
+# "0:LINE" then two spaces per depth, or "0:?" then one space and the same. The regex only splits
+# the prefix off (anything lazier costs more than all the rest of the parse: an AST has tens of
+# thousands of lines per lint run); the body is cut with string methods.
+_NODE_LINE = re.compile(r"^\d+:(?:(\d+)|\? )( *)(.*)$", re.MULTILINE)
+# A label with no children of its own folds onto its next sibling; so does a switch (_folded).
+_FOLDING = LABELS | {"switch"}
+# An open node: [depth, line, text, type, (name, op, argument), children so far, fold them?]
+_Open = list[Any]
 
 
 def parse_tree(lines: Sequence[str] | str) -> list[Node]:
@@ -145,24 +139,45 @@ def parse_tree(lines: Sequence[str] | str) -> list[Node]:
     so each line makes one Node and nothing is copied twice."""
     text = lines if isinstance(lines, str) else "\n".join(lines)
     roots: list[Node] = []
-    # Open nodes: (depth, line, text, type, children so far).
-    stack: list[tuple[int, int | None, str, str, list[Node]]] = []
-    for match in _NODE_LINE.finditer(text):
-        number, indent, body = match.groups()
-        depth = len(indent) // 2
+    stack: list[_Open] = []
+    for number, indent, body in _NODE_LINE.findall(text):
+        body = body.rstrip()
+        if not body:
+            continue
+        depth = len(indent) >> 1
         while stack and stack[-1][0] >= depth:
             _close(stack, roots)
-        node_text, type_text = _split_body(body)
-        stack.append((depth, int(number) if number else None, node_text, type_text, []))
+        line = int(number) if number else None
+        if body[0] == "'":  # a symbol: 'name' ( qualifiers type)
+            end = body.find("'", 1)
+            if end > 0 and body.startswith(" (", end + 1) and body[-1] == ")":
+                stack.append([depth, line, body[:end + 1], body[end + 3:-1].strip(),
+                              (body[1:end], "symbol", ""), [], False])
+                continue
+        head, paren, tail = body.partition(" (")  # an operation: text ( type), or a bare label
+        node_text, type_text = (head.strip(), tail[:-1].strip()) if paren and tail[-1:] == ")" \
+            else (body, "")
+        stack.append([depth, line, node_text, type_text, _derive(node_text), [], False])
     while stack:
         _close(stack, roots)
     return roots
 
 
-def _close(stack: list[tuple[int, int | None, str, str, list[Node]]], roots: list[Node]) -> None:
-    _, line, text, type_text, children = stack.pop()
-    node = _node(line, text, type_text, _folded(children))
-    (stack[-1][4] if stack else roots).append(node)
+def _close(stack: list[_Open], roots: list[Node]) -> None:
+    _, line, text, type_text, (name, op, argument), children, fold = stack.pop()
+    node: Node = _new_object(Node)
+    # Node(...) without its __post_init__ and seven object.__setattr__ calls, at a fraction of
+    # the cost (a frozen dataclass; a lint run builds tens of thousands of nodes).
+    _set_attribute(node, "__dict__", {"line": line, "text": text, "type": type_text,
+                                      "children": _folded(children) if fold else tuple(children),
+                                      "name": name, "op": op, "argument": argument})
+    if not stack:
+        roots.append(node)
+        return
+    parent = stack[-1]
+    parent[5].append(node)
+    if not children and text in _FOLDING:
+        parent[6] = True
 
 
 _new_object = object.__new__
@@ -170,9 +185,7 @@ _set_attribute = object.__setattr__
 
 
 def _node(line: int | None, text: str, type_text: str, children: tuple[Node, ...]) -> Node:
-    """``Node(line, text, type_text, children)``, equal to it, at half the cost: a frozen
-    dataclass sets each of its seven fields through object.__setattr__, and a lint run builds
-    tens of thousands of nodes (the parse was about a third of lint's time after glslang)."""
+    """``Node(line, text, type_text, children)``, equal to it, for _folded's new nodes."""
     name, op, argument = _derive(text)
     node: Node = _new_object(Node)
     _set_attribute(node, "__dict__", {"line": line, "text": text, "type": type_text,
