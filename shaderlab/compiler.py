@@ -38,9 +38,8 @@ import os
 import re
 import sys
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import EXIT_FINDINGS, ShaderlabError, ToolError
@@ -131,13 +130,13 @@ class CompileFailed(ShaderlabError):
         self.diagnostics = list(diagnostics)
 
 
-@dataclass(frozen=True)
-class Compiler:
-    """A glslangValidator binary and the extra environment its process needs; ``library`` is
-    the binary's own libglslang.so when it is the wheel's, then compiled in-process."""
+class Compiler(NamedTuple):
+    """A glslangValidator binary and the extra environment its process needs (name, value
+    pairs); ``library`` is the binary's own libglslang.so when it is the wheel's, then compiled
+    in-process. A NamedTuple, as Diagnostic (see shaderlab.diagnostics)."""
 
     path: str
-    env: Mapping[str, str] = field(default_factory=dict, hash=False)
+    env: tuple[tuple[str, str], ...] = ()
     library: str | None = None
 
     @property
@@ -147,7 +146,7 @@ class Compiler:
     def child_env(self) -> dict[str, str] | None:
         if not self.env:
             return None
-        return {**os.environ, **self.env}
+        return {**os.environ, **dict(self.env)}
 
     def version(self) -> str:
         """``13.1.1``; asked lazily because a process start costs as much as linting a file."""
@@ -201,7 +200,7 @@ def _with_libraries(binary: str) -> Compiler:
     if not any(library.glob("libglslang.so*")):
         return Compiler(binary)
     old = os.environ.get("LD_LIBRARY_PATH")
-    return Compiler(binary, {"LD_LIBRARY_PATH": f"{library}:{old}" if old else str(library)})
+    return Compiler(binary, (("LD_LIBRARY_PATH", f"{library}:{old}" if old else str(library)),))
 
 
 def _in_process(compiler: Compiler) -> Compiler:
@@ -209,12 +208,10 @@ def _in_process(compiler: Compiler) -> Compiler:
     unless ``SHADERLAB_GLSLANG_BACKEND=process`` asks for child processes."""
     if os.environ.get(BACKEND_VAR) == "process":
         return compiler
-    from dataclasses import replace
-
     from shaderlab.glslang_lib import library_next_to
 
     library = library_next_to(compiler.path)
-    return replace(compiler, library=library) if library else compiler
+    return compiler._replace(library=library) if library else compiler
 
 
 def _on_path(name: str) -> str | None:

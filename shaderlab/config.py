@@ -21,10 +21,10 @@ import fnmatch
 import os
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from types import MappingProxyType
+from typing import Any, NamedTuple
 
 from shaderlab.errors import ConfigError
 from shaderlab.stages import STAGE_NAMES, Stage
@@ -35,13 +35,15 @@ _VERSION = re.compile(r"^(?:100|110|120|130|300 es|310 es|320 es|"
                       r"(?:140|150|330|400|410|420|430|440|450|460)(?: core| compatibility)?)$")
 
 
-@dataclass(frozen=True)
-class Config:
+class Config(NamedTuple):
+    """One pyproject.toml's settings (a NamedTuple: lint's start-up path stays free of
+    dataclasses, see shaderlab.diagnostics)."""
+
     path: Path | None = None  # the pyproject.toml, None for the defaults
     select: tuple[str, ...] = ()
     ignore: tuple[str, ...] = ()
     per_file_ignores: tuple[tuple[str, tuple[str, ...]], ...] = ()
-    stages: Mapping[str, Stage] = field(default_factory=dict)
+    stages: Mapping[str, Stage] = MappingProxyType({})
     include: tuple[Path, ...] = ()
     defines: tuple[str, ...] = ()  # "NAME" or "NAME=VALUE"
     target_version: str | None = None
@@ -109,8 +111,7 @@ def load_config(pyproject: Path) -> Config | None:
     return _parse(table, _Where(pyproject, text))
 
 
-@dataclass(frozen=True)
-class _Where:
+class _Where(NamedTuple):
     path: Path
     text: str
 

@@ -1,8 +1,12 @@
-"""Findings as values: every problem shaderlab reports is a Diagnostic."""
+"""Findings as values: every problem shaderlab reports is a Diagnostic.
+
+The records on lint's start-up path are NamedTuples, not dataclasses: ``dataclasses`` imports
+``inspect`` (about 11 ms, a tenth of linting 200 files), and a pre-commit hook pays each start.
+"""
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
+from typing import NamedTuple
 
 
 class Severity(enum.Enum):
@@ -15,9 +19,9 @@ class Severity(enum.Enum):
         return {"error": 2, "warning": 1, "note": 0}[self.value]
 
 
-@dataclass(frozen=True, order=True)
-class Diagnostic:
-    """One finding. ``line`` and ``column`` are 1-based; None where the tool gives no location."""
+class Diagnostic(NamedTuple):
+    """One finding. ``line`` and ``column`` are 1-based; None where the tool gives no location.
+    Immutable; ``diagnostic._replace(column=4)`` makes a changed copy."""
 
     path: str
     line: int | None

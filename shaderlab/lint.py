@@ -49,10 +49,9 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, NamedTuple, Protocol
 
 from shaderlab.compiler import Compiler, check_shaders, find_compiler
 from shaderlab.diagnostics import Diagnostic, Severity
@@ -68,11 +67,28 @@ from shaderlab.stages import EXTENSION_STAGE, SHADER_EXTENSIONS, Stage, detect_s
 LINKABLE = (Stage.VERTEX, Stage.TESS_CONTROL, Stage.TESS_EVALUATION, Stage.GEOMETRY, Stage.FRAGMENT)
 
 
-@dataclass(frozen=True)
 class ShaderFile:
-    path: Path  # as the user named it (joined with the folder walk), used in every message
-    stage: Stage
-    text: str
+    """One shader source as read. ``path`` is as the user named it (joined with the folder
+    walk) and is used in every message. The tokens and declarations are scanned on first use.
+    Plain classes and NamedTuples, not dataclasses, on lint's start-up path: see
+    shaderlab.diagnostics."""
+
+    __slots__ = ("__dict__", "path", "stage", "text")  # __dict__: the cached properties
+
+    def __init__(self, path: Path, stage: Stage, text: str) -> None:
+        self.path = path
+        self.stage = stage
+        self.text = text
+
+    def __repr__(self) -> str:
+        return f"ShaderFile({self.path!r}, {self.stage}, {len(self.text)} characters)"
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, ShaderFile) and \
+            (self.path, self.stage, self.text) == (other.path, other.stage, other.text)
+
+    def __hash__(self) -> int:
+        return hash((self.path, self.stage, self.text))
 
     @cached_property
     def tokens(self) -> list[Token]:
@@ -87,18 +103,27 @@ class ShaderFile:
         return scan_declarations(self.text)
 
 
-@dataclass(frozen=True)
 class FileContext:
     """What a rule sees: one file, the other stages of its program, and glslang's verdict."""
 
-    file: ShaderFile
-    linked: Mapping[Stage, ShaderFile] = field(default_factory=dict)
-    compiled: bool = True  # False when glslang reported an error in this file or its program
-    asts: Mapping[Path, ShaderAST] = field(default_factory=dict)  # glslang -i, per file
-    glslang: tuple[Diagnostic, ...] = ()  # glslang's own findings for this file
-    driver: tuple[tuple[str, int | None, int | None, str, str], ...] | None = None  # --driver
-    target_version: str | None = None  # [tool.shaderlab] target-version
-    memo: dict[str, object] = field(default_factory=dict, compare=False, repr=False)
+    def __init__(
+        self, file: ShaderFile, linked: Mapping[Stage, ShaderFile] | None = None,
+        compiled: bool = True, asts: Mapping[Path, ShaderAST] | None = None,
+        glslang: tuple[Diagnostic, ...] = (),
+        driver: tuple[tuple[str, int | None, int | None, str, str], ...] | None = None,
+        target_version: str | None = None,
+    ) -> None:
+        self.file = file
+        self.linked: Mapping[Stage, ShaderFile] = linked if linked is not None else {}
+        self.compiled = compiled  # False when glslang reported an error in this file or its program
+        self.asts: Mapping[Path, ShaderAST] = asts if asts is not None else {}  # glslang -i, per file
+        self.glslang = glslang  # glslang's own findings for this file
+        self.driver = driver  # --driver: the GL driver's messages for this file
+        self.target_version = target_version  # [tool.shaderlab] target-version
+        self.memo: dict[str, object] = {}  # what rules share about this file (one flow pass)
+
+    def __repr__(self) -> str:
+        return f"FileContext({self.file!r}, linked={sorted(s.value for s in self.linked)})"
 
     @property
     def ast(self) -> ShaderAST | None:
@@ -140,8 +165,7 @@ class Rule(Protocol):
     def check(self, context: FileContext) -> Iterable[Diagnostic]: ...
 
 
-@dataclass(frozen=True)
-class InterfaceRule:
+class InterfaceRule(NamedTuple):
     """One of the two codes check_interface reports; only for programs that compiled."""
 
     code: str
@@ -189,8 +213,7 @@ register_rule(InterfaceRule("SL102", "interface-type-mismatch", Severity.ERROR,
                             "a fragment input whose type differs from the vertex output feeding it"))
 
 
-@dataclass(frozen=True)
-class LintResult:
+class LintResult(NamedTuple):
     diagnostics: list[Diagnostic]
     problems: list[ShaderlabError]  # files that could not be checked
     checked: list[Path]
@@ -494,7 +517,7 @@ def locate(diagnostic: Diagnostic, file: ShaderFile, files: Mapping[Path, Shader
         token = _LEADING_TOKEN.match(diagnostic.message)
         column = token_column(file.tokens, diagnostic.line, token.group(1)) if token else None
         if column is not None:
-            return replace(diagnostic, column=column)
+            return diagnostic._replace(column=column)
     if diagnostic.code == "GL011" and diagnostic.line is None:
         return _locate_types_must_match(diagnostic, file, files)
     return diagnostic
@@ -514,8 +537,8 @@ def _locate_types_must_match(
               and program_key(other) == program_key(file)
               and (d := _find_global(other, name.group(1))) is not None]
     where = "".join(f" ({other.stage.value} declaration: {other.path}:{d.line})" for other, d in others)
-    return replace(diagnostic, line=ours.line, column=ours.column,
-                    message=diagnostic.message + where)
+    return diagnostic._replace(line=ours.line, column=ours.column,
+                               message=diagnostic.message + where)
 
 
 def _find_global(file: ShaderFile, name: str) -> Declaration | None:

@@ -62,7 +62,7 @@ def compiler() -> Compiler:
 
 def test_finds_the_wheel_binary_and_its_version(compiler: Compiler) -> None:
     assert compiler.path.endswith("cmeel.prefix/bin/glslangValidator")
-    assert compiler.env["LD_LIBRARY_PATH"].split(":")[0].endswith("cmeel.prefix/lib")
+    assert dict(compiler.env)["LD_LIBRARY_PATH"].split(":")[0].endswith("cmeel.prefix/lib")
     assert compiler.version() == "13.1.1"
 
 

@@ -9,7 +9,6 @@ import signal
 import subprocess
 import sys
 from collections.abc import Sequence
-from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -93,7 +92,7 @@ def library_compiler() -> Compiler:
 
 @pytest.fixture(scope="module")
 def process_compiler(library_compiler: Compiler) -> Compiler:
-    return replace(library_compiler, library=None)
+    return library_compiler._replace(library=None)
 
 
 def shader_files(folders: list[Path]) -> list[ShaderFile]:

@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
+from types import MappingProxyType
+from typing import NamedTuple
 
 from shaderlab import __version__
 from shaderlab.diagnostics import Diagnostic, Severity
@@ -24,23 +25,22 @@ SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 INFORMATION_URI = "https://github.com/shaderlab/shaderlab"
 
 
-@dataclass(frozen=True)
-class RuleInfo:
+class RuleInfo(NamedTuple):
     code: str
     name: str
     severity: Severity
     summary: str
 
 
-@dataclass(frozen=True)
-class LintReport:
-    """Everything a formatter needs; built by the lint command from a LintResult."""
+class LintReport(NamedTuple):
+    """Everything a formatter needs; built by the lint command from a LintResult. NamedTuples
+    here, not dataclasses: lint's start-up path (see shaderlab.diagnostics)."""
 
     diagnostics: Sequence[Diagnostic]
     checked: Sequence[str]
     problems: Sequence[str] = ()  # one-line errors about files that could not be checked
-    rules: Mapping[str, RuleInfo] = field(default_factory=dict)
-    root: Path = field(default_factory=lambda: repository_root(Path.cwd()))  # SARIF URIs base
+    rules: Mapping[str, RuleInfo] = MappingProxyType({})
+    root: Path | None = None  # SARIF URIs base; None: the repository around the working folder
     strict: bool = False  # warnings count as failures (junit)
 
 
@@ -130,7 +130,8 @@ def format_sarif(report: LintReport) -> str:
          "defaultConfiguration": {"level": _SARIF_LEVEL[report.rules[code].severity]}}
         for code in codes
     ]
-    results = [_sarif_result(d, index, report.root) for d in report.diagnostics]
+    root = report.root if report.root is not None else repository_root(Path.cwd())
+    results = [_sarif_result(d, index, root) for d in report.diagnostics]
     run = {
         "tool": {"driver": {"name": "shaderlab", "version": __version__,
                             "informationUri": INFORMATION_URI, "rules": rules}},
