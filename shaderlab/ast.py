@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -32,26 +31,38 @@ LABELS = frozenset({
 _VERSION = re.compile(r"^Shader version: (\d+)", re.MULTILINE)
 
 
-@dataclass(frozen=True)
 class Node:
     """One AST node. ``text`` is glslang's: ``'L'`` for a symbol, ``dot-product``, ``Function
     Call: f(vf3;``, ``Condition`` (a label, its child is what it names); ``type`` the words in the
-    parentheses (``temp 3-component vector of float``), "" when glslang prints none."""
+    parentheses (``temp 3-component vector of float``), "" when glslang prints none. ``name``,
+    ``op`` and ``argument`` are derived from ``text`` once (rules ask for them on every node).
+
+    Not changed once built; equal to another node with the same line, text, type and
+    children. A plain class, not a dataclass: lint's start-up path (shaderlab.diagnostics)."""
 
     line: int | None
     text: str
-    type: str = ""
-    children: tuple[Node, ...] = ()
-    # Derived from text once (rules ask for them on every node): see _derive.
-    name: str | None = field(init=False, compare=False, repr=False)
-    op: str = field(init=False, compare=False, repr=False)
-    argument: str = field(init=False, compare=False, repr=False)
+    type: str
+    children: tuple[Node, ...]
+    name: str | None
+    op: str
+    argument: str
 
-    def __post_init__(self) -> None:
-        name, op, argument = _derive(self.text)
-        object.__setattr__(self, "name", name)
-        object.__setattr__(self, "op", op)
-        object.__setattr__(self, "argument", argument)
+    def __init__(self, line: int | None, text: str, type: str = "",
+                 children: tuple[Node, ...] = ()) -> None:
+        name, op, argument = _derive(text)
+        self.__dict__.update(line=line, text=text, type=type, children=children, name=name, op=op,
+                             argument=argument)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Node) and (self.line, self.text, self.type, self.children) == \
+            (other.line, other.text, other.type, other.children)
+
+    def __hash__(self) -> int:
+        return hash((self.line, self.text, self.type, self.children))
+
+    def __repr__(self) -> str:
+        return f"Node({self.line!r}, {self.text!r}, {self.type!r}, {self.children!r})"
 
     @property
     def storage(self) -> str:
@@ -87,13 +98,21 @@ class Node:
                 yield node.name
 
 
-@dataclass(frozen=True)
 class ShaderAST:
-    version: int | None
-    functions: Mapping[str, Node]  # mangled name ("main(", "f(vf3;") -> Function Definition node
-    linker_objects: tuple[Node, ...]  # every global: 'name' ( qualifiers type)
-    globals_init: tuple[Node, ...] = field(default=())  # global initializers outside functions
-    cache: dict[object, object] = field(default_factory=dict, compare=False, repr=False)  # for rules
+    """One file's AST: its functions by mangled name (``"main("``, ``"f(vf3;"`` -> the Function
+    Definition node), the Linker Objects (every global: ``'name' ( qualifiers type)``), the
+    global initializers outside functions, and ``cache``, where rules keep what they derive."""
+
+    def __init__(self, version: int | None, functions: Mapping[str, Node],
+                 linker_objects: tuple[Node, ...], globals_init: tuple[Node, ...] = ()) -> None:
+        self.version = version
+        self.functions = functions
+        self.linker_objects = linker_objects
+        self.globals_init = globals_init
+        self.cache: dict[object, object] = {}
+
+    def __repr__(self) -> str:
+        return f"ShaderAST(version={self.version!r}, functions={sorted(self.functions)!r})"
 
     @property
     def main(self) -> Node | None:
@@ -166,8 +185,8 @@ def parse_tree(lines: Sequence[str] | str) -> list[Node]:
 def _close(stack: list[_Open], roots: list[Node]) -> None:
     _, line, text, type_text, (name, op, argument), children, fold = stack.pop()
     node: Node = _new_object(Node)
-    # Node(...) without its __post_init__ and seven object.__setattr__ calls, at a fraction of
-    # the cost (a frozen dataclass; a lint run builds tens of thousands of nodes).
+    # Node(...) without its __init__'s call and _derive, already done (a lint run builds tens
+    # of thousands of nodes).
     _set_attribute(node, "__dict__", {"line": line, "text": text, "type": type_text,
                                       "children": _folded(children) if fold else tuple(children),
                                       "name": name, "op": op, "argument": argument})

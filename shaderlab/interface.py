@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.stages import Stage
@@ -37,8 +37,7 @@ OTHER_QUALIFIERS = {
 INTERFACE_STORAGE = {"in", "out", "uniform", "varying", "attribute"}
 
 
-@dataclass(frozen=True, slots=True)
-class Token:
+class Token(NamedTuple):
     kind: str  # "ident", "number", "punct"
     text: str
     line: int  # 1-based
@@ -78,8 +77,7 @@ def tokens_end_with_backslash(text: str, newline_at: int) -> bool:
     return text[:newline_at].rstrip(" \t").endswith("\\")
 
 
-@dataclass(frozen=True)
-class Declaration:
+class Declaration(NamedTuple):
     """A global ``in``/``out``/``uniform`` variable, or an interface block with its members."""
 
     storage: str  # as written: "in", "out", "uniform", "varying", "attribute"
@@ -168,12 +166,12 @@ def _next_semicolon(tokens: Sequence[Token], start: int) -> int:
     return len(tokens)
 
 
-@dataclass
 class _Qualifiers:
-    storage: str | None = None
-    location: int | None = None
-    interpolation: str | None = None
-    words: tuple[str, ...] = ()
+    def __init__(self) -> None:
+        self.storage: str | None = None
+        self.location: int | None = None
+        self.interpolation: str | None = None
+        self.words: tuple[str, ...] = ()
 
 
 def _parse_qualifiers(statement: Sequence[Token]) -> tuple[_Qualifiers, int]:

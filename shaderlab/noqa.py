@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from shaderlab.diagnostics import Diagnostic, Severity
 
@@ -22,8 +22,7 @@ _COMMENT = re.compile(r"//\s*shaderlab:\s*(?P<kind>noqa-file|noqa)\b(?P<codes>[^
 _CODE_LIST = re.compile(r"^\s*:?\s*([A-Z]{2}\d{0,3}(?:\s*,\s*[A-Z]{2}\d{0,3})*)")
 
 
-@dataclass(frozen=True)
-class Suppression:
+class Suppression(NamedTuple):
     line: int
     column: int
     whole_file: bool

@@ -160,9 +160,9 @@ def test_lint_path_keeps_numpy_and_moderngl_out(tmp_path: Path) -> None:
     assert run.stdout.splitlines()[-1] == "0 []"
 
 
-def test_lint_starts_glslang_before_importing_dataclasses(tmp_path: Path) -> None:
-    # dataclasses imports inspect (~11 ms); lint's start-up path, up to the background thread
-    # that builds glslang's symbol tables, must not pay for it (benchmarks/bench_lint.py).
+def test_lint_imports_no_dataclasses(tmp_path: Path) -> None:
+    # dataclasses imports inspect (~11 ms): neither lint's start-up path up to the background
+    # thread that builds glslang's symbol tables, nor the rest of it pays for that.
     shader = tmp_path / "a.frag"
     shader.write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n")
     script = (
@@ -174,7 +174,7 @@ def test_lint_starts_glslang_before_importing_dataclasses(tmp_path: Path) -> Non
         "batch.prepare_symbol_tables_soon = spy\n"
         "from shaderlab.cli import main\n"
         f"code = main(['lint', {str(shader)!r}])\n"
-        "print(code, seen)\n"
+        "print(code, seen, sorted(m for m in ('dataclasses', 'inspect') if m in sys.modules))\n"
     )
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
-    assert run.stdout.splitlines()[-1] == "0 [[]]"
+    assert run.stdout.splitlines()[-1] == "0 [[]] []"

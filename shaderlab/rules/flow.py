@@ -12,7 +12,6 @@ The pass reports ``Event`` records (code, line, message); the lighting rules pic
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
 from typing import NamedTuple
 
 from shaderlab.ast import Node, ShaderAST
@@ -49,8 +48,7 @@ class Value(NamedTuple):  # a NamedTuple: _replace is several times faster than 
         return self.dot_line is not None and not self.nonneg
 
 
-@dataclass(frozen=True)
-class Event:
+class Event(NamedTuple):
     code: str
     line: int | None
     message: str
@@ -83,15 +81,17 @@ _UPDATE = frozenset({"add second child into first child", "subtract second child
                      "vector scale second child into first child"})
 
 
-@dataclass
 class FlowPass:
-    """Evaluate one shader's ``main`` (and what it calls); ``inputs`` gives a global's value."""
+    """Evaluate one shader's ``main`` (and what it calls); ``input_toward``: which way the
+    vertex stage's outputs point, by name."""
 
-    ast: ShaderAST
-    fragment: bool
-    input_toward: Mapping[str, int] = field(default_factory=dict)  # from the vertex stage
-    events: list[Event] = field(default_factory=list)
-    reported_raw: set[str] = field(default_factory=set)
+    def __init__(self, ast: ShaderAST, fragment: bool,
+                 input_toward: Mapping[str, int] | None = None) -> None:
+        self.ast = ast
+        self.fragment = fragment
+        self.input_toward: Mapping[str, int] = input_toward or {}  # from the vertex stage
+        self.events: list[Event] = []
+        self.reported_raw: set[str] = set()
 
     def run(self) -> Env:
         main = self.ast.main

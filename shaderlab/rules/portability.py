@@ -9,7 +9,7 @@ which skips comments and preprocessor lines; the rest from the AST's symbols.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.lint import FileContext, register_rule
@@ -36,8 +36,7 @@ FIXED_FUNCTION = {
 _CANDIDATES = (*OLD_KEYWORDS, *OLD_OUTPUTS, *OLD_TEXTURE, *FIXED_FUNCTION)
 
 
-@dataclass(frozen=True)
-class Version:
+class Version(NamedTuple):
     line: int
     number: int
     profile: str  # "core", "compatibility", "es"
