@@ -1,5 +1,5 @@
 from __future__ import annotations
 
-from shaderlab.cli import main
+from shaderlab.cli import run
 
-raise SystemExit(main())
+run()

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 from typing import NoReturn, Protocol
@@ -61,6 +62,21 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     arguments = list(sys.argv[1:] if argv is None else argv)
+    if arguments[:1] != ["lint"]:
+        return _main(arguments)
+    # glslang's start-up (loading it, its symbol tables: ~25 ms) on another thread while the
+    # command's modules load and its arguments are parsed (shaderlab.glslang_batch.warm_up).
+    from shaderlab.glslang_batch import warm_up
+    from shaderlab.glslang_lib import wait_for_background
+
+    warm_up(arguments[1:])
+    try:
+        return _main(arguments)
+    finally:
+        wait_for_background()  # never exit while glslang runs on that thread
+
+
+def _main(arguments: list[str]) -> int:
     parser = build_parser(arguments[0] if arguments and arguments[0] in COMMANDS else None)
     args = parser.parse_args(arguments)
     if args.command is None:
@@ -75,3 +91,19 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("shaderlab: interrupted", file=sys.stderr)
         return 130
     return code
+
+
+def run() -> None:
+    """The ``shaderlab`` console script: main(), then a hard exit once the output is flushed.
+    The interpreter's clean-up of every module and object (and libglslang's) costs ~9 ms, more
+    than a tenth of linting one file in a pre-commit hook; there is nothing left to clean up
+    (files are closed, child processes ended, background threads joined). mypy exits the
+    same way. A reader that went away (``shaderlab lint . | head``) ends it quietly, with the
+    status a shell gives a process SIGPIPE ended (141)."""
+    try:
+        code = main()
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except BrokenPipeError:
+        code = 128 + 13
+    os._exit(code)

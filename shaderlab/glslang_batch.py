@@ -10,6 +10,7 @@ disagree, and a link message with a location.
 """
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
@@ -173,6 +174,37 @@ _KNOWN_VERSIONS = frozenset({
 })
 _VERSION_LINE = re.compile(rb"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(core|compatibility|es)?",
                            re.MULTILINE)
+
+
+def warm_up(names: Sequence[str]) -> None:
+    """Start glslang before lint has even parsed its arguments: read the files among ``names``
+    (options, folders and missing names are passed over) and, on a background thread, load the
+    library and build the symbol tables of the versions they declare. A guess that only saves
+    time: lint_paths prepares whatever this missed (a table built already costs a trivial
+    compile), and reports what fails here. The caller waits for it (wait_for_background).
+
+    The files are read here, not on that thread: a thread that gives up the GIL at every system
+    call waits for it again each time (up to the 5 ms switch interval) while imports hold it."""
+    from shaderlab.compiler import find_compiler
+    from shaderlab.errors import ShaderlabError
+
+    try:
+        compiler = find_compiler()
+    except ShaderlabError:
+        return
+    if not compiler.library:
+        return
+    sources = []
+    for name in names:
+        if name.startswith("-") or not os.path.isfile(name):
+            continue
+        try:
+            with open(name, "rb") as handle:
+                sources.append(handle.read())
+        except OSError:
+            continue
+    if sources:
+        in_background(lambda: prepare_symbol_tables(compiler, sources, wait=False))
 
 
 def prepare_symbol_tables_soon(compiler: Compiler, sources: Iterable[bytes]) -> None:

@@ -216,9 +216,14 @@ def in_background(work: Callable[[], object]) -> None:
     """Start ``work`` (foreign calls, which release the GIL) on a thread while Python goes on,
     e.g. building glslang's symbol tables while lint imports its rules. Whatever it fails at,
     the foreground meets again and reports (a library that cannot load, a crash isolated there).
-    Forks and foreground compiles wait for it (wait_for_background): forking a running thread
-    is unsafe, and the first use of the library must happen on one thread (see run_parallel)."""
+    Background jobs run one after another; forks and foreground compiles wait for them all
+    (wait_for_background): forking a running thread is unsafe, and the first use of the library
+    must happen on one thread (see run_parallel)."""
+    earlier = list(_BACKGROUND)
+
     def quietly() -> None:
+        for thread in earlier:
+            thread.join()
         try:
             work()
         except Exception:  # noqa: BLE001, S110 - the foreground repeats the work and reports it

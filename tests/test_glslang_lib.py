@@ -31,6 +31,7 @@ from shaderlab.glslang_lib import (
     library_next_to,
     load,
     run_parallel,
+    wait_for_background,
 )
 from shaderlab.glslang_process import check_with_processes
 from shaderlab.lint import ShaderFile, group_programs, lint_paths, load_shader
@@ -245,6 +246,26 @@ def test_a_fork_waits_for_the_background_and_its_failure_stays_quiet() -> None:
     # isolated forks only once no other thread runs: in the child, the list shows the work done
     assert isolated(lambda: list(finished)) == ["slow"]
     assert threading.active_count() == 1
+
+
+def test_warm_up_reads_the_named_files_only(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    seen: list[list[bytes]] = []
+
+    def prepare(compiler: Compiler, sources: Sequence[bytes], wait: bool = True) -> None:
+        seen.append(list(sources))
+
+    monkeypatch.setattr(glslang_batch, "prepare_symbol_tables", prepare)
+    shader = tmp_path / "a.frag"
+    shader.write_bytes(b"#version 450\nvoid main() {}\n")
+    glslang_batch.warm_up(["--strict", str(tmp_path), str(shader), str(tmp_path / "missing.frag")])
+    wait_for_background()
+    assert seen == [[shader.read_bytes()]]
+    monkeypatch.setenv("SHADERLAB_GLSLANG_BACKEND", "process")  # no library: nothing to warm
+    glslang_batch.warm_up([str(shader)])
+    monkeypatch.setenv("SHADERLAB_GLSLANG", str(tmp_path / "missing"))  # lint reports it later
+    glslang_batch.warm_up([str(shader)])
+    wait_for_background()
+    assert len(seen) == 1
 
 
 def test_process_backend_on_request(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -2,6 +2,8 @@
 pairing, the rule registry, the shipped shaders, and the import weight of the lint path."""
 from __future__ import annotations
 
+import json
+import os
 import shlex
 import subprocess
 import sys
@@ -178,3 +180,38 @@ def test_lint_imports_no_dataclasses(tmp_path: Path) -> None:
     )
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
     assert run.stdout.splitlines()[-1] == "0 [[]] []"
+
+
+def _console_script() -> str:
+    return str(Path(sys.executable).parent / "shaderlab")
+
+
+def test_the_console_script_flushes_its_report_before_its_hard_exit(tmp_path: Path) -> None:
+    # shaderlab.cli.run ends with os._exit: the report and the exit code must survive it.
+    bad = tmp_path / "bad.frag"
+    bad.write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(x); }\n")
+    report = tmp_path / "report.json"
+    for argv in ([_console_script()], [sys.executable, "-m", "shaderlab"]):
+        run = subprocess.run([*argv, "lint", str(bad)], capture_output=True, text=True, check=False)
+        assert (run.returncode, run.stderr) == (1, "")
+        assert run.stdout.splitlines() == [f"{bad}:3:24: GL003 'x': undeclared identifier",
+                                           "1 error, 0 warnings in 1 file (1 file checked)"]
+    run = subprocess.run([_console_script(), "lint", "--format", "json", "-o", str(report), str(bad)],
+                         capture_output=True, text=True, check=False)
+    assert (run.returncode, run.stdout) == (1, "")
+    assert json.loads(report.read_text())["diagnostics"][0]["code"] == "GL003"
+
+
+def test_a_reader_that_went_away_ends_the_run_quietly(tmp_path: Path) -> None:
+    # `shaderlab lint . | head -1`, its reader gone: no "Exception ignored ... BrokenPipeError"
+    # and exit 120 from the interpreter's own flush, but the status of a process SIGPIPE ended.
+    shader = tmp_path / "unused.frag"
+    shader.write_text("#version 330 core\nuniform float u;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n")
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    try:
+        run = subprocess.run([_console_script(), "lint", str(shader)], stdout=write_end,
+                             stderr=subprocess.PIPE, text=True, timeout=60, check=False)
+    finally:
+        os.close(write_end)
+    assert (run.returncode, run.stderr) == (141, "")
