@@ -69,7 +69,8 @@ def _union(values: Iterable[Value]) -> Value:
     result = values[0]
     for value in values[1:]:
         result = result.join(value)
-    return result._replace(nonneg=all(v.nonneg for v in values))
+    nonneg = all(v.nonneg for v in values)
+    return result if result.nonneg == nonneg else result._replace(nonneg=nonneg)
 
 
 _NONNEG_FUNCTIONS = frozenset({"length", "distance", "sqrt", "exp", "exp2", "inversesqrt",
@@ -92,6 +93,7 @@ class FlowPass:
         self.input_toward: Mapping[str, int] = input_toward or {}  # from the vertex stage
         self.events: list[Event] = []
         self.reported_raw: set[str] = set()
+        self._globals: dict[tuple[str, str], Value] = {}  # symbol()'s values of globals
 
     def run(self) -> Env:
         main = self.ast.main
@@ -179,26 +181,13 @@ class FlowPass:
 
     # expressions ------------------------------------------------------------------------------
     def value(self, node: Node, env: Env) -> Value:
-        handler = _HANDLERS.get(node.op)
-        if handler is not None:
-            return handler(self, node, env)
-        if node.name is not None:
-            return self.symbol(node, env)
-        if node.text == "Constant:":
-            number = _constant(node)
-            return Value(nonneg=number is not None and number >= 0, constant=number,
-                         bound=abs(number) if number is not None else None)
-        if node.op in _ASSIGN or node.op in _UPDATE:
-            return self.assign(node, env)
-        if node.op == "Function Call":
-            return self.call(node, env)
-        if node.op in _MULTIPLY:
-            return self.multiply(node, env)
-        if node.op == "matrix-times-vector":
-            return self.matrix_times_vector(node, env)
-        if node.op == "Test condition and select":  # ?: in an expression
-            return self.select(node, env)
-        return self._generic(node, env)
+        """The expression's Value: the handler of its op (_HANDLERS), or _generic's join."""
+        return _HANDLERS.get(node.op, FlowPass._generic)(self, node, env)
+
+    def constant(self, node: Node, env: Env) -> Value:
+        number = _constant(node)
+        return Value(nonneg=number is not None and number >= 0, constant=number,
+                     bound=abs(number) if number is not None else None)
 
     def select(self, node: Node, env: Env) -> Value:
         condition = node.label("Condition")
@@ -240,12 +229,21 @@ class FlowPass:
             return Value(symbols=result.symbols)
         if node.op.startswith("Construct"):
             return self.construct(node, values, result)
-        return result._replace(normal_w1=False, constant=None)
+        if result.normal_w1 or result.constant is not None:  # (_replace costs; most need none)
+            return result._replace(normal_w1=False, constant=None)
+        return result
 
     def symbol(self, node: Node, env: Env) -> Value:
         name = node.name or ""
         if name in env:
             return env[name]
+        key = (name, node.type)  # a global's value depends only on its declaration
+        known = self._globals.get(key)
+        if known is None:
+            known = self._globals[key] = self._global(node, name)
+        return known
+
+    def _global(self, node: Node, name: str) -> Value:
         storage = node.storage
         raw: frozenset[str] = frozenset()
         interpolated = "flat" not in node.type.split()
@@ -271,7 +269,7 @@ class FlowPass:
             before = env.get(name) or self.symbol(root, env)
             value = before.join(value)
         # The local's own name joins its symbols: dot(N, L) * N must see the same N.
-        env[name] = value._replace(symbols=value.symbols | {name})
+        env[name] = value if name in value.symbols else value._replace(symbols=value.symbols | {name})
         return value
 
     def value_of_indices(self, node: Node, env: Env) -> None:
@@ -420,6 +418,13 @@ def _constant(node: Node) -> float | None:
 
 
 _HANDLERS: dict[str, Callable[[FlowPass, Node, Env], Value]] = {
+    "symbol": FlowPass.symbol,  # ast.Node.op of every 'name'
+    "Constant:": FlowPass.constant,
+    **{name: FlowPass.assign for name in (*_ASSIGN, *_UPDATE)},
+    "Function Call": FlowPass.call,
+    **{name: FlowPass.multiply for name in _MULTIPLY},
+    "matrix-times-vector": FlowPass.matrix_times_vector,
+    "Test condition and select": FlowPass.select,  # ?: in an expression (an if is a statement)
     "dot-product": FlowPass.dot,
     "reflect": FlowPass.reflect,
     "pow": FlowPass.pow,
