@@ -20,6 +20,11 @@ their families and walk every file's AST in Python).
 
 All commands of one repeat run back to back, round-robin, so that a busy machine slows them
 alike; figures are the best of N wall times, and the median.
+
+The floor, last: what any Python front end over glslang pays before its own work (the
+interpreter's start, glslang's fixed cost: its built-in symbol tables, and the compiles split
+over the cores), against what is left of 1.3 times bare glslang for everything else, and what
+shaderlab's own work (parsing the ASTs, running the rules) takes of CPU, over the cores.
 """
 from __future__ import annotations
 
@@ -32,6 +37,8 @@ import tempfile
 import time
 from collections.abc import Sequence
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from shaderlab.compiler import BACKEND_VAR, find_compiler
 
@@ -170,8 +177,35 @@ def main(argv: Sequence[str] | None = None) -> int:
             for how in CACHES:
                 env = lint_env(cache if how == CACHES[0] else None, backend)
                 commands[f"one {backend} {how}"] = ([*shaderlab, one], env)
+        commands["python start"] = ([sys.executable, "-c", "pass"], lint_env(cache, BACKENDS[0]))
+        commands["bare one"] = ([compiler.path, one], compiler.child_env())
         times = measure(commands, args.repeat)
-    return report(times, args.files)
+        analysis = analysis_cpu([Path(name) for name in corpora[False]])
+    code = report(times, args.files)
+    floor(times, analysis)
+    return code
+
+
+def analysis_cpu(files: list[Path]) -> float:
+    """CPU seconds to parse the files' ASTs and run every rule on them (bench_rules.py)."""
+    from bench_rules import rules_cost
+
+    parse, rules = rules_cost(files)
+    return parse + rules
+
+
+def floor(times: dict[str, list[float]], analysis: float) -> None:
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    bare, one = min(times["bare False"]), min(times["bare one"])
+    start = min(times["python start"])
+    least = start + one + (bare - one) / cores
+    left = 1.3 * bare - least
+    print(f"floor for a Python front end over glslang, unpaired files on {cores} cores: Python's "
+          f"start {start * 1000:.1f} + glslang's fixed cost {one * 1000:.1f} (one file) + the "
+          f"compiles {(bare - one) / cores * 1000:.1f} = {least * 1000:.1f} ms ({least / bare:.2f} "
+          f"of bare); 1.3 x bare leaves {left * 1000:.1f} ms for everything else, and parsing the "
+          f"ASTs and running the rules alone take {analysis * 1000:.1f} ms of CPU "
+          f"({analysis / cores * 1000:.1f} ms on {cores} cores, imports and I/O not counted)")
 
 
 def report(times: dict[str, list[float]], count: int) -> int:
