@@ -104,7 +104,8 @@ def rules_cost(files: list[Path], repeat: int = 5) -> tuple[float, float]:
     the glslang compile left out: what the rules add to a lint run."""
     from shaderlab.ast import parse_ast
     from shaderlab.compiler import ast_texts, find_compiler
-    from shaderlab.lint import FileContext, load_shader
+    from shaderlab.lint import FileContext
+    from shaderlab.shader_files import load_shader
 
     shaders = [load_shader(p) for p in files]
     texts = ast_texts(find_compiler(), [(f.stage, f.path) for f in shaders])

@@ -15,7 +15,8 @@ from typing import TYPE_CHECKING, Any
 
 from shaderlab.compiler import Compiler
 from shaderlab.diagnostics import Diagnostic, Severity
-from shaderlab.lint import Rule, ShaderFile, lint_part
+from shaderlab.lint import Rule, lint_part
+from shaderlab.shader_files import ShaderFile
 
 if TYPE_CHECKING:
     from shaderlab.config import Config

@@ -34,7 +34,8 @@ from shaderlab.glslang_lib import (
     wait_for_background,
 )
 from shaderlab.glslang_process import check_with_processes
-from shaderlab.lint import ShaderFile, group_programs, lint_paths, load_shader
+from shaderlab.lint import lint_paths
+from shaderlab.shader_files import ShaderFile, group_programs, load_shader
 from shaderlab.stages import SHADER_EXTENSIONS, Stage
 
 Checked = dict[Path, list[Diagnostic]]

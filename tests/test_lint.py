@@ -14,15 +14,8 @@ import pytest
 from shaderlab.cli import main
 from shaderlab.compiler import GLSLANG_CODES
 from shaderlab.diagnostics import Severity
-from shaderlab.lint import (
-    RULES,
-    FileContext,
-    ShaderFile,
-    group_programs,
-    lint_paths,
-    program_key,
-    register_rule,
-)
+from shaderlab.lint import RULES, FileContext, lint_paths, register_rule
+from shaderlab.shader_files import ShaderFile, group_programs, program_key
 from shaderlab.stages import Stage
 
 CASES = Path(__file__).parent / "lint_cases"

@@ -6,11 +6,12 @@ from pathlib import Path
 
 import pytest
 
-from shaderlab import glslang_lib, lint, lint_shares
+from shaderlab import glslang_lib, lint_shares
 from shaderlab.compiler import find_compiler
 from shaderlab.diagnostics import Diagnostic
 from shaderlab.glslang_batch import symbol_table_versions
-from shaderlab.lint import RULES, group_programs, lint_files, load_shader
+from shaderlab.lint import RULES, lint_files
+from shaderlab.shader_files import ShaderFile, group_programs, load_shader
 from shaderlab.stages import Stage
 
 ROOT = Path(__file__).parent.parent
@@ -18,13 +19,13 @@ ROOT = Path(__file__).parent.parent
 FOLDERS = [ROOT / "shaders", ROOT / "tests" / "student_shaders", ROOT / "tests" / "rule_cases"]
 
 
-def corpus() -> list[lint.ShaderFile]:
+def corpus() -> list[ShaderFile]:
     paths = sorted(p for folder in FOLDERS for p in folder.rglob("*")
                    if p.suffix in (".vert", ".frag") and "SL8" not in str(p))
     return [load_shader(p) for p in paths]
 
 
-def run(files: list[lint.ShaderFile]) -> list[Diagnostic]:
+def run(files: list[ShaderFile]) -> list[Diagnostic]:
     return lint_files(files, find_compiler(), RULES)
 
 

@@ -10,9 +10,10 @@ from collections.abc import Iterable
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.interface import Declaration, stage_interface
-from shaderlab.lint import LINKABLE, FileContext, register_rule
+from shaderlab.lint import FileContext, register_rule
 from shaderlab.rules.base import AstRule
 from shaderlab.rules.dead_interface import written
+from shaderlab.shader_files import LINKABLE
 from shaderlab.stages import Stage
 
 

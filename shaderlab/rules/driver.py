@@ -14,8 +14,9 @@ from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING
 
 from shaderlab.diagnostics import Diagnostic, Severity
-from shaderlab.lint import FileContext, ShaderFile, register_rule
+from shaderlab.lint import FileContext, register_rule
 from shaderlab.rules.base import AstRule, declaration_line
+from shaderlab.shader_files import ShaderFile
 from shaderlab.stages import Stage
 
 if TYPE_CHECKING:
