@@ -1,36 +1,17 @@
 # Classic Phong vertex stage (shaders/classic_phong.vert), the older slides' interface:
 #   layout(location=0) in vec4 vPosition; layout(location=1) in vec3 vNormal;
 #   uniform mat4 ModelView, Projection; uniform vec4 LightPosition;   out vec3 fN, fV, fL;
-# The reference is the older Phong vertex slide as shaders/classic_phong.vert fixes it, in eye
-# space with nothing normalized: pos = (ModelView * vPosition).xyz, fN = (ModelView * (vNormal, 0)).xyz,
-# fV = -pos, fL = LightPosition.xyz - pos (w != 0) or LightPosition.xyz (w == 0),
-# gl_Position = Projection * ModelView * vPosition.
+# The reference (model classic_phong_vertex) is the older Phong vertex slide as
+# shaders/classic_phong.vert fixes it, in eye space with nothing normalized:
+# pos = (ModelView * vPosition).xyz, fN = (ModelView * (vNormal, 0)).xyz, fV = -pos,
+# fL = LightPosition.xyz - pos (w != 0) or LightPosition.xyz (w == 0),
+# gl_Position = Projection * ModelView * vPosition. Every case checks all four outputs; the
+# named cases also state fV by hand.
 # The shader transforms normals with ModelView itself, so it only claims correctness for a
 # rotation times a UNIFORM scale: the model-views here are rigid plus a uniform scale of 1.5.
-#
-# NO model fits exactly. phong_vertex computes the same math under other names, so it checks
-# fN (its 'normal' with norm_matrix = ModelView, normal_w 0), fL (its 'light_dir', which treats
-# w == 0 as a direction as this shader does) and gl_Position. Its 'vert_pos' is +pos, while fV
-# is -pos: that model output is ignored (the shader has no varyingVertPos), and fV is checked
-# by explicit 'expect:' values in the named cases, whose model-views are simple enough to
-# compute fV = -(ModelView * vPosition).xyz by hand. Sampled cases leave fV unchecked.
 name: Classic Phong vertex shader
 vertex: ../shaders/classic_phong.vert
-model: phong_vertex
-options:
-  normal_w: 0.0
-map:
-  vertex: object_position
-  normal: vNormal
-  mv_matrix: ModelView
-  proj_matrix: Projection
-  norm_matrix: ModelView
-  light.position: LightPosition
-outputs:
-  light_dir: fL
-  normal: fN
-  position: gl_Position
-ignore: [varyingVertPos]
+model: classic_phong_vertex
 
 uniforms:
   ModelView: "look_at([0.0, 1.0, 6.0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]) @ translate([0.4, -0.3, 0.2]) @ rotate(35, [1.0, 1.0, 0.0]) @ scale(1.5)"
@@ -38,7 +19,6 @@ uniforms:
 
 inputs:
   vPosition: {box: {min: [-1.0, -1.0, -1.0, 1.0], max: [1.0, 1.0, 1.0, 1.0]}}
-  object_position: "vPosition.xyz"   # the model's vertex (it appends w = 1, as vPosition has)
   # Not unit length: fN is passed on unnormalized.
   vNormal: {vector: {length: [0.5, 2.0]}}
   # A uniform sampled per case: a point light (w = 1) or a directional one (w = 0, xyz toward it).

@@ -1,13 +1,12 @@
 # Lit and textured vertex stage (shaders/textured.vert): the #version 430 Phong vertex interface
 # plus   layout(location=2) in vec2 texCoord;  out vec2 tc;
-# The reference for varyingVertPos, varyingLightDir, varyingNormal and gl_Position is the
-# lecture's Phong vertex slide (model phong_vertex, normal_w 0.0 as in phong_vertex.yaml).
-# NO model computes tc: phong_vertex has no texture-coordinate output. tc = texCoord (passed
-# through unchanged) is therefore checked by explicit 'expect:' values in the named cases only;
-# the sampled cases check the four lighting outputs and leave tc unchecked.
+# The reference is the lecture's Phong vertex slide with the texture coordinate passed on
+# unchanged (model textured_phong_vertex = phong_vertex + tc = texCoord; normal_w 0.0 as in
+# phong_vertex.yaml): every case, sampled ones included, checks varyingVertPos,
+# varyingLightDir, varyingNormal, gl_Position and tc. The named cases also state tc by hand.
 name: Textured vertex shader
 vertex: ../shaders/textured.vert
-model: phong_vertex
+model: textured_phong_vertex
 options:
   normal_w: 0.0
 

@@ -45,8 +45,9 @@ PROJ = tf.perspective(60, 1.0, 0.1, 100)
 
 def test_registry_names_and_contract():
     assert set(MODELS) == {
-        "gouraud", "phong", "blinn_phong", "phong_vertex", "blinn_phong_vertex", "passthrough",
-        "classic_gouraud", "classic_phong", "height_field", "mesh_lit", "textured"}
+        "gouraud", "phong", "blinn_phong", "phong_vertex", "blinn_phong_vertex",
+        "textured_phong_vertex", "passthrough", "classic_gouraud", "classic_phong",
+        "classic_phong_vertex", "height_field", "mesh_lit", "textured"}
     for name, model in MODELS.items():
         assert model.name == name
         assert model.stage in ("vertex", "fragment")
@@ -176,6 +177,34 @@ def test_phong_vertex_varyings():
     np.testing.assert_allclose(r.outputs["half_vector"], [[-4, 0, 10]])
     np.testing.assert_allclose(r.outputs["position"], [PROJ @ [2, 0, -5, 1]])
     assert "half_vector" not in evaluate("phong_vertex", values).outputs
+
+
+def test_textured_phong_vertex_passes_the_coordinate_on():
+    mv = tf.translate(0, 0, -5) @ tf.scale(2.0)
+    values = {"vertex": (1, 0, 0), "normal": (0, 0, 1), "mv_matrix": mv, "proj_matrix": PROJ,
+              "norm_matrix": tf.inverse_transpose(mv), "light.position": (0, 0, 0, 1)}
+    plain = evaluate("phong_vertex", values).outputs
+    textured = evaluate("textured_phong_vertex", {**values, "texcoord": (1.375, -0.625)}).outputs
+    np.testing.assert_array_equal(textured["texcoord"], [[1.375, -0.625]])  # not wrapped
+    assert textured["texcoord"].flags.writeable
+    for name, value in plain.items():
+        np.testing.assert_array_equal(textured[name], value)
+    assert MODELS["textured_phong_vertex"].output("texcoord").target == "tc"
+
+
+def test_classic_phong_vertex_by_hand():
+    # ModelView = translate(0, 0, -4) @ scale(1.5): pos = (0.3, -0.6, -3.1) for (0.2, -0.4, 0.6, 1).
+    mv = tf.translate(0, 0, -4) @ tf.scale(1.5)
+    values = {"vertex": (0.2, -0.4, 0.6, 1.0), "normal": (0, 0, 2), "model_view": mv,
+              "projection": PROJ, "light_position": (5, 2, 2, 1)}
+    r = evaluate("classic_phong_vertex", values).outputs
+    np.testing.assert_allclose(r["to_eye"], [[-0.3, 0.6, 3.1]])
+    np.testing.assert_allclose(r["light_dir"], [[4.7, 2.6, 5.1]])
+    np.testing.assert_allclose(r["normal"], [[0, 0, 3]])  # ModelView's scale kept: not normalized
+    np.testing.assert_allclose(r["position"], [PROJ @ mv @ [0.2, -0.4, 0.6, 1.0]])
+    directional = evaluate("classic_phong_vertex", {**values, "light_position": (1, 2, 3, 0)}).outputs
+    np.testing.assert_allclose(directional["light_dir"], [[1, 2, 3]])  # w = 0: xyz, not xyz - pos
+    assert [o.target for o in MODELS["classic_phong_vertex"].outputs] == ["fN", "fV", "fL", "gl_Position"]
 
 
 def test_normal_w_matters_only_for_a_non_affine_norm_matrix():

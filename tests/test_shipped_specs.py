@@ -226,6 +226,9 @@ MISTAKES = (
             "varyingHalfVector = normalize(varyingLightDir) + normalize(-varyingVertPos);",
             ("varyingHalfVector",)),
     Mistake("textured_vertex.yaml", "textured.vert", "tc = texCoord;", "tc = texCoord.ts;", ("tc",)),
+    # Wrong only where vertPos.z >= 0.6, which no named case has: the model checks tc too.
+    Mistake("textured_vertex.yaml", "textured.vert", "tc = texCoord;",
+            "tc = texCoord + step(0.6, vertPos.z);", ("tc",)),
     Mistake("phong_multi_vertex.yaml", "phong_multi.vert", "varyingNormal = (norm_matrix *",
             "varyingNormal = (mv_matrix *", ("varyingNormal",)),
     Mistake("flat_vertex.yaml", "flat.vert", "pow(max(dot(R, V), 0.0), material.shininess);",
@@ -235,6 +238,9 @@ MISTAKES = (
     Mistake("classic_gouraud_vertex.yaml", "classic_gouraud.vert", "if (LightPosition.w == 0.0) {",
             "if (false) {", ("color",)),
     Mistake("classic_phong_vertex.yaml", "classic_phong.vert", "fV = -pos;", "fV = pos;", ("fV",)),
+    # Wrong only where vPosition.y > 0.6, which no named case has: the model checks fV too.
+    Mistake("classic_phong_vertex.yaml", "classic_phong.vert", "fV = -pos;",
+            "fV = vPosition.y > 0.6 ? pos : -pos;", ("fV",)),
     Mistake("classic_phong_vertex.yaml", "classic_phong.vert", "if (LightPosition.w != 0.0) {",
             "if (true) {", ("fL",)),
     Mistake("height_field_vertex.yaml", "height_field.vert", "v.y = 0.1 * u.x * u.z;",

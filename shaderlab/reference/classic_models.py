@@ -12,7 +12,7 @@ from shaderlab.reference._common import (
 )
 from shaderlab.reference.contract import ModelResult, Output, Quantity, ReferenceModel
 from shaderlab.reference.geometry import displace_height
-from shaderlab.reference.lighting import LightArrays, shade
+from shaderlab.reference.lighting import LightArrays, light_vector, shade
 
 PRODUCTS = (
     Quantity("ambient_product", (4,), "AmbientProduct", None, "light ambient * material ambient"),
@@ -86,6 +86,37 @@ CLASSIC_PHONG = ReferenceModel(
     outputs=(Output("color", (4,), "fragColor", "lit color, alpha 1"),),
     options=_CLASSIC_OPTIONS, evaluate=_classic_phong,
     shininess_quantity="shininess", shininess_scale_option="shininess_scale",
+)
+
+
+# -- classic_phong_vertex ----------------------------------------------------------------------
+
+def _classic_phong_vertex(q: Mapping[str, np.ndarray], options: Mapping[str, object]) -> ModelResult:
+    eye = matvec(q["model_view"], q["vertex"])
+    pos = eye[:, :3]
+    normal = matvec(q["model_view"], homogeneous(q["normal"], 0.0))[:, :3]
+    return ModelResult({"normal": normal, "to_eye": -pos,
+                        "light_dir": light_vector(q["light_position"], pos),
+                        "position": matvec(q["projection"], eye)}, {})
+
+
+CLASSIC_PHONG_VERTEX = ReferenceModel(
+    name="classic_phong_vertex", stage="vertex",
+    summary="the old slides' Phong vertex shader: eye-space fN, fV = -pos and fL, none normalized",
+    quantities=(
+        Quantity("vertex", (4,), "vPosition", None, "model-space position"),
+        Quantity("normal", (3,), "vNormal", None, "model-space normal"),
+        Quantity("model_view", (4, 4), "ModelView", None, "also transforms normals (rigid * uniform scale)"),
+        Quantity("projection", (4, 4), "Projection", None, ""),
+        Quantity("light_position", (4,), "LightPosition", None, "eye-space; w=0 directional"),
+    ),
+    outputs=(
+        Output("normal", (3,), "fN", "(ModelView @ (vNormal, 0)).xyz"),
+        Output("to_eye", (3,), "fV", "-pos, pos = (ModelView @ vPosition).xyz"),
+        Output("light_dir", (3,), "fL", "LightPosition.xyz - pos (w=0: LightPosition.xyz)"),
+        Output("position", (4,), "gl_Position", "Projection @ ModelView @ vPosition"),
+    ),
+    options=(), evaluate=_classic_phong_vertex,
 )
 
 

@@ -174,6 +174,22 @@ PHONG_VERTEX = ReferenceModel(
     quantities=_VERTEX_QUANTITIES, outputs=_VERTEX_OUT, options=(NORMAL_W_OPTION,),
     evaluate=_vertex_varyings(False),
 )
+
+
+def _textured_vertex(q: Mapping[str, np.ndarray], options: Mapping[str, object]) -> ModelResult:
+    result = _vertex_varyings(False)(q, options)
+    result.outputs["texcoord"] = np.array(q["texcoord"], dtype=np.float64, copy=True)
+    return result
+
+
+TEXTURED_PHONG_VERTEX = ReferenceModel(
+    name="textured_phong_vertex", stage="vertex",
+    summary="the textured 430 vertex shader: phong_vertex + tc = texCoord, passed on unchanged",
+    quantities=(*_VERTEX_QUANTITIES,
+                Quantity("texcoord", (2,), "texCoord", None, "texture coordinate (any range)")),
+    outputs=(*_VERTEX_OUT, Output("texcoord", (2,), "tc", "texCoord, unchanged (no wrapping)")),
+    options=(NORMAL_W_OPTION,), evaluate=_textured_vertex,
+)
 BLINN_PHONG_VERTEX = ReferenceModel(
     name="blinn_phong_vertex", stage="vertex",
     summary="the 430 Blinn-Phong vertex shader: phong_vertex + varyingHalfVector = L - P",
