@@ -165,11 +165,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             folder = Path(tmp) / ("paired" if paired else "single")
             folder.mkdir()
             corpora[paired] = write_corpus(folder, args.files, paired)
-        # The same unpaired files under a [tool.shaderlab] that selects only glslang's codes:
-        # no rule runs and no AST is parsed (the foundation's lint, before issue 4's rules).
+        # The same unpaired files under a [tool.shaderlab] that selects only issue 2's checks
+        # (glslang's codes, SL101/SL102): no AST is parsed and issue 4's rules do not run.
         glslang_only = Path(tmp) / "glslang_only"
         glslang_only.mkdir()
-        (glslang_only / "pyproject.toml").write_text('[tool.shaderlab]\nselect = ["GL"]\n')
+        (glslang_only / "pyproject.toml").write_text(
+            '[tool.shaderlab]\nselect = ["GL", "SL101", "SL102"]\n')
         only_files = write_corpus(glslang_only, args.files, False)
         commands: dict[str, tuple[list[str], dict[str, str] | None]] = {
             "lint glslang only": ([*shaderlab, *only_files], lint_env(cache, BACKENDS[0])),
@@ -234,8 +235,8 @@ def report(times: dict[str, list[float]], count: int) -> int:
                       f"{ms(f'compile {paired} {backend} {how}')} ratio {only / bare:5.2f}")
                 ok = ok and (backend != BACKENDS[0] or lint / bare <= 1.3)
     only = min(times["lint glslang only"])
-    print(f"    shaderlab lint, glslang's codes only (select = [\"GL\"]: no rule, no AST parse), "
-          f"in-process {CACHES[0]}: {ms('lint glslang only')}  ratio "
+    print(f"    shaderlab lint, issue 2's checks only (select = GL, SL101, SL102: no AST, none of "
+          f"issue 4's rules), in-process {CACHES[0]}: {ms('lint glslang only')}  ratio "
           f"{only / min(times['bare False']):5.2f}")
     for backend in BACKENDS:
         for how in CACHES:
