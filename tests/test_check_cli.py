@@ -6,6 +6,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from cli_helpers import check
 
 from shaderlab.cli import main
 
@@ -20,13 +21,6 @@ PHONG = SPECS / "phong_fragment.yaml"
 def _at_the_root(monkeypatch: pytest.MonkeyPatch) -> None:
     """Reports name paths relative to the working directory: run from the repository root."""
     monkeypatch.chdir(ROOT)
-
-
-def check(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
-    code = main(["check", *args])
-    captured = capsys.readouterr()
-    assert "Traceback" not in captured.out + captured.err
-    return code, captured.out, captured.err
 
 
 def test_a_correct_shader_passes(capsys: pytest.CaptureFixture[str]) -> None:

@@ -6,8 +6,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-
-from shaderlab.cli import main
+from cli_helpers import check
 
 ROOT = Path(__file__).resolve().parent.parent
 PHONG = ROOT / "shader_specs" / "phong_fragment.yaml"
@@ -17,13 +16,6 @@ NO_NORMALIZE = Path(__file__).parent / "student_shaders" / "wrong" / "phong_no_n
 @pytest.fixture(autouse=True)
 def _at_the_root(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(ROOT)
-
-
-def check(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
-    code = main(["check", *args])
-    captured = capsys.readouterr()
-    assert "Traceback" not in captured.out + captured.err
-    return code, captured.out, captured.err
 
 
 def _only(tmp_path: Path, checks: list[str]) -> Path:
