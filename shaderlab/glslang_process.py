@@ -57,9 +57,16 @@ def run_glslang(compiler: Compiler, args: Sequence[str]) -> GlslangRun:
     return run_many(compiler, [args])[0]
 
 
+def _cores() -> int:
+    """The cores this process may use: its share of them in a child of lint's shares."""
+    from shaderlab.glslang_lib import worker_count
+
+    return worker_count()
+
+
 def run_many(compiler: Compiler, jobs: Sequence[Sequence[str]]) -> list[GlslangRun]:
     """Run several glslang processes, as many at once as there are cores."""
-    width = max(2, os.cpu_count() or 1)
+    width = max(2, _cores())
     results: list[GlslangRun] = []
     running: list[tuple[Sequence[str], subprocess.Popen[str]]] = []
     pending = list(jobs)
@@ -134,7 +141,7 @@ def check_with_processes(
     All ``singles`` are compiled in one glslang process; each program (files linked together,
     e.g. phong.vert + phong.frag) needs a ``-l`` process of its own. The processes run in parallel.
     """
-    batches = split_batch(singles, os.cpu_count() or 1)
+    batches = split_batch(singles, _cores())
     groups = [*batches, *programs]
     result: dict[Path, list[Diagnostic]] = {path: [] for group in groups for _, path in group}
     with _staged_many(groups) as all_names:

@@ -6,6 +6,8 @@ compiles its share, parses the ASTs and runs the rules, and sends the findings b
 tuples. Each child is isolated as the single compile child was (shaderlab.glslang_lib): if one
 dies, its share is linted again in this process, which isolates its compile as before. The
 findings come back in the order one process gives (glslang's for every file, then the rules').
+With the process backend (no library) each child runs the glslangValidator processes of its
+share, on its share of the cores.
 """
 from __future__ import annotations
 
@@ -30,7 +32,8 @@ def lint_in_shares(
     from shaderlab.glslang_batch import prepare_symbol_tables
     from shaderlab.glslang_lib import isolated_each
 
-    prepare_symbol_tables(compiler, (f.text.encode() for f in files))
+    if compiler.library:
+        prepare_symbol_tables(compiler, (f.text.encode() for f in files))
     results = isolated_each([_forked_share(share, by_path, compiler, rules, configs) for share in parts])
     done = [_from_tuples(result) if result is not None
             else lint_part(*part, by_path, compiler, rules, configs, False)
@@ -46,8 +49,8 @@ Share = tuple[list[ShaderFile], list[list[ShaderFile]]]  # (singles, programs)
 def shares(singles: list[ShaderFile], programs: list[list[ShaderFile]], compiler: Compiler,
            driver: bool) -> list[Share]:
     """Consecutive shares of the files (a program stays whole), one per core; a single share
-    without the library (glslang's processes already run in parallel) or with --driver."""
-    if driver or not compiler.library:
+    with --driver (the driver's child compiles every program at once)."""
+    if driver:
         return [(singles, programs)]
     from shaderlab.glslang_lib import worker_count
 

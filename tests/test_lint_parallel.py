@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from shaderlab import glslang_lib, lint_shares
-from shaderlab.compiler import find_compiler
+from shaderlab.compiler import Compiler, find_compiler
 from shaderlab.diagnostics import Diagnostic
 from shaderlab.glslang_batch import symbol_table_versions
 from shaderlab.lint import RULES, lint_files
@@ -25,8 +25,8 @@ def corpus() -> list[ShaderFile]:
     return [load_shader(p) for p in paths]
 
 
-def run(files: list[ShaderFile]) -> list[Diagnostic]:
-    return lint_files(files, find_compiler(), RULES)
+def run(files: list[ShaderFile], compiler: Compiler | None = None) -> list[Diagnostic]:
+    return lint_files(files, compiler or find_compiler(), RULES)
 
 
 @pytest.fixture
@@ -45,17 +45,23 @@ def test_shares_keep_programs_whole_and_order(two_cores: None) -> None:
     assert abs(sizes[0] - sizes[1]) <= 2  # a program is at most two files here
 
 
+@pytest.mark.parametrize("backend", ["in-process", "process"])
 def test_forked_shares_find_what_one_process_finds(
-    two_cores: None, monkeypatch: pytest.MonkeyPatch
+    two_cores: None, monkeypatch: pytest.MonkeyPatch, backend: str
 ) -> None:
+    # The process backend shares the files too: each child runs its own glslangValidator
+    # processes for its share, then parses its ASTs and runs the rules.
     files = corpus()
+    compiler = find_compiler()
+    if backend == "process":
+        compiler = compiler._replace(library=None)
     started: list[object] = []
     real = glslang_lib._start_child
     monkeypatch.setattr(glslang_lib, "_start_child", lambda c, n: started.append(c) or real(c, n))
-    forked = run(files)
+    forked = run(files, compiler)
     assert len(started) == 2  # two shares; each compiles in its own child, isolated already
-    monkeypatch.setattr(lint_shares, "MIN_FILES_PER_SHARE", len(files) + 1)  # one share: no fork
-    alone = run(files)
+    monkeypatch.setattr(lint_shares, "MIN_FILES_PER_SHARE", len(files) + 1)  # one share
+    alone = run(files, compiler)
     assert len(alone) > 50 and {d.source for d in alone} == {"glslang", "shaderlab"}
     assert forked == alone
 
