@@ -7,7 +7,6 @@ in-process backend never imports subprocess or tempfile.
 """
 from __future__ import annotations
 
-import os
 import re
 import subprocess
 from collections.abc import Iterator, Sequence
