@@ -20,6 +20,14 @@ PRODUCTS = (
     Quantity("specular_product", (4,), "SpecularProduct", None, "light specular * material specular"),
     Quantity("shininess", (), "Shininess", None, "specular exponent"),
 )
+# The older slides' vertex interface (both their vertex shaders); ModelView also transforms normals.
+_CLASSIC_VERTEX_IN = (
+    Quantity("vertex", (4,), "vPosition", None, "model-space position"),
+    Quantity("normal", (3,), "vNormal", None, "model-space normal"),
+    Quantity("model_view", (4, 4), "ModelView", None, "also transforms normals (rigid * uniform scale)"),
+    Quantity("projection", (4, 4), "Projection", None, ""),
+    Quantity("light_position", (4,), "LightPosition", None, "eye-space; w=0 directional"),
+)
 _CLASSIC_OPTIONS = lighting_option_specs(specular="blinn", scale=1.0, half_vector="normalized",
                                          gate=True, allow_given=False)
 
@@ -49,14 +57,7 @@ def _classic_gouraud(q: Mapping[str, np.ndarray], options: Mapping[str, object])
 CLASSIC_GOURAUD = ReferenceModel(
     name="classic_gouraud", stage="vertex",
     summary="the old slides' Gouraud vertex shader (products, N.H, specular gated on N.L)",
-    quantities=(
-        Quantity("vertex", (4,), "vPosition", None, "model-space position"),
-        Quantity("normal", (3,), "vNormal", None, "model-space normal"),
-        Quantity("model_view", (4, 4), "ModelView", None, ""),
-        Quantity("projection", (4, 4), "Projection", None, ""),
-        Quantity("light_position", (4,), "LightPosition", None, "eye-space; w=0 directional"),
-        *PRODUCTS,
-    ),
+    quantities=(*_CLASSIC_VERTEX_IN, *PRODUCTS),
     outputs=(Output("color", (4,), "color", "lit color, alpha 1"),
              Output("position", (4,), "gl_Position", "Projection @ ModelView @ vPosition")),
     options=_CLASSIC_OPTIONS, evaluate=_classic_gouraud,
@@ -103,13 +104,7 @@ def _classic_phong_vertex(q: Mapping[str, np.ndarray], options: Mapping[str, obj
 CLASSIC_PHONG_VERTEX = ReferenceModel(
     name="classic_phong_vertex", stage="vertex",
     summary="the old slides' Phong vertex shader: eye-space fN, fV = -pos and fL, none normalized",
-    quantities=(
-        Quantity("vertex", (4,), "vPosition", None, "model-space position"),
-        Quantity("normal", (3,), "vNormal", None, "model-space normal"),
-        Quantity("model_view", (4, 4), "ModelView", None, "also transforms normals (rigid * uniform scale)"),
-        Quantity("projection", (4, 4), "Projection", None, ""),
-        Quantity("light_position", (4,), "LightPosition", None, "eye-space; w=0 directional"),
-    ),
+    quantities=_CLASSIC_VERTEX_IN,
     outputs=(
         Output("normal", (3,), "fN", "(ModelView @ (vNormal, 0)).xyz"),
         Output("to_eye", (3,), "fV", "-pos, pos = (ModelView @ vPosition).xyz"),
