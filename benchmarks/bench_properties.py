@@ -31,8 +31,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _evaluator(spec_path: Path, examples: int, batch: int, name: str):  # type: ignore[no-untyped-def]
     from shaderlab.checker.child import ExecuteJob
-    from shaderlab.compiler import find_compiler, reflect
+    from shaderlab.compiler import find_compiler
     from shaderlab.declarations import declare
+    from shaderlab.glslang_process import reflect
     from shaderlab.properties.profiles import CI_PROFILE, RunSettings
     from shaderlab.properties.runner import Evaluator, PropertyJob
     from shaderlab.properties.syntax import DEFAULT_EXAMPLES

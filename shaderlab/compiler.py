@@ -39,7 +39,7 @@ import re
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import EXIT_FINDINGS, ShaderlabError, ToolError
@@ -381,18 +381,3 @@ def without_link_cascade(diagnostics: list[Diagnostic]) -> list[Diagnostic]:
     if not any(d.severity is Severity.ERROR and d.code < "GL010" for d in diagnostics):
         return diagnostics
     return [d for d in diagnostics if d.code not in ("GL010", "GL011", "GL012")]
-
-
-
-
-# Names that moved to shaderlab.glslang_process, still importable from here (loaded on first use).
-_PROCESS_NAMES = frozenset({"GlslangRun", "run_glslang", "run_many", "staged", "split_batch",
-                            "PARALLEL_BATCH_MIN", "reflect"})
-
-
-def __getattr__(name: str) -> Any:
-    if name in _PROCESS_NAMES:
-        from shaderlab import glslang_process
-
-        return getattr(glslang_process, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -14,11 +14,11 @@ from shaderlab.compiler import (
     find_compiler,
     link_programs,
     parse_output,
-    reflect,
 )
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ToolError
 from shaderlab.glsl_types import Variable, type_from_name
+from shaderlab.glslang_process import reflect
 from shaderlab.stages import Stage
 
 VERTEX = """#version 330 core
