@@ -122,9 +122,6 @@ class ShaderAST:
         """A function's statement Sequence (None for an empty body)."""
         return next((c for c in function.children if c.text == "Sequence"), None)
 
-    def global_named(self, name: str) -> Node | None:
-        return next((n for n in self.linker_objects if n.name == name), None)
-
 
 def _derive(text: str) -> tuple[str | None, str, str]:
     """(name, op, argument): ``'L'`` -> ("L", "symbol", ""); ``Function Call: f(vf3;`` ->

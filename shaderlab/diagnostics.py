@@ -14,10 +14,6 @@ class Severity(enum.Enum):
     WARNING = "warning"
     NOTE = "note"
 
-    @property
-    def rank(self) -> int:
-        return {"error": 2, "warning": 1, "note": 0}[self.value]
-
 
 class Diagnostic(NamedTuple):
     """One finding. ``line`` and ``column`` are 1-based; None where the tool gives no location.

@@ -16,11 +16,6 @@ class Stage(enum.Enum):
     TESS_CONTROL = "tesscontrol"
     TESS_EVALUATION = "tesseval"
 
-    @property
-    def glslang_name(self) -> str:
-        """The name glslangValidator's ``-S`` takes."""
-        return GLSLANG_STAGE[self]
-
 
 GLSLANG_STAGE = {
     Stage.VERTEX: "vert",

@@ -12,7 +12,6 @@ from shaderlab.stages import Stage
 # Failures after which a picture would only repeat them (or run away again).
 NO_PICTURE_REASONS = ("missing file", "timeout", "crashed", "memory", "compile error", "link error",
                       "cannot check", "internal error")
-VIEWS = ("student", "reference", "difference")
 
 
 @dataclass(frozen=True)

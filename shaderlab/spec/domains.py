@@ -111,13 +111,3 @@ DOMAIN_PARAMS: dict[str, tuple[frozenset[str], frozenset[str]]] = {
     "hemisphere": (frozenset({"around"}), frozenset({"length"})),
     "in_front_of_camera": (frozenset(), frozenset({"distance", "fov"})),
 }
-
-DOMAIN_SHAPES: dict[str, Callable[[Mapping[str, Any]], tuple[int, ...]]] = {
-    "unit_vector": lambda p: (int(p.get("dim", 3)),),
-    "vector": lambda p: (int(p.get("dim", 3)),),
-    "box": lambda p: (len(p["min"]),) if isinstance(p["min"], list) else (),
-    "range": lambda p: (),
-    "choice": lambda p: np.asarray(p["choice"], float).shape[1:],
-    "hemisphere": lambda p: (3,),
-    "in_front_of_camera": lambda p: (3,),
-}
