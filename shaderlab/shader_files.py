@@ -28,10 +28,8 @@ LINKABLE = (Stage.VERTEX, Stage.TESS_CONTROL, Stage.TESS_EVALUATION, Stage.GEOME
 class ShaderFile:
     """One shader source as read. ``path`` is as the user named it (joined with the folder
     walk) and is used in every message. The tokens and declarations are scanned on first use.
-    Plain classes and NamedTuples, not dataclasses, on lint's start-up path: see
-    shaderlab.diagnostics."""
-
-    __slots__ = ("__dict__", "path", "stage", "text")  # __dict__: the cached properties
+    Compared by identity (programs are grouped by id). A plain class, not a dataclass, on
+    lint's start-up path: see shaderlab.diagnostics."""
 
     def __init__(self, path: Path, stage: Stage, text: str) -> None:
         self.path = path
@@ -40,13 +38,6 @@ class ShaderFile:
 
     def __repr__(self) -> str:
         return f"ShaderFile({self.path!r}, {self.stage}, {len(self.text)} characters)"
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, ShaderFile) and \
-            (self.path, self.stage, self.text) == (other.path, other.stage, other.text)
-
-    def __hash__(self) -> int:
-        return hash((self.path, self.stage, self.text))
 
     @cached_property
     def tokens(self) -> list[Token]:
