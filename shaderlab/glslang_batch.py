@@ -204,7 +204,7 @@ def warm_up(names: Sequence[str]) -> None:
         except OSError:
             continue
     if sources:
-        in_background(lambda: prepare_symbol_tables(compiler, sources, wait=False))
+        prepare_symbol_tables_soon(compiler, sources)
 
 
 def prepare_symbol_tables_soon(compiler: Compiler, sources: Iterable[bytes]) -> None:

@@ -172,7 +172,8 @@ def test_lint_imports_no_dataclasses(tmp_path: Path) -> None:
         "print(code, seen, sorted(m for m in ('dataclasses', 'inspect') if m in sys.modules))\n"
     )
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
-    assert run.stdout.splitlines()[-1] == "0 [[]] []"
+    # two starts: cli's warm-up before the arguments are parsed, then lint_paths' own
+    assert run.stdout.splitlines()[-1] == "0 [[], []] []"
 
 
 def _console_script() -> str:
