@@ -204,7 +204,9 @@ def analysis_cpu(files: list[Path]) -> float:
 
 
 def floor(times: dict[str, list[float]], analysis: float) -> None:
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    from shaderlab.glslang_lib import worker_count
+
+    cores = worker_count()  # the cores lint's shares use
     bare, one = min(times["bare False"]), min(times["bare one"])
     start = min(times["python start"])
     least = start + one + (bare - one) / cores
