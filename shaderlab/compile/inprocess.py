@@ -66,7 +66,18 @@ def _compute(glslang: Glslang, jobs: list[Job], isolate: bool) -> list[Any] | No
     def compute() -> list[ShaderLog | ProgramLogs]:
         return run_parallel(_work(glslang), jobs, worker_count())
 
-    return isolated(compute) if isolate else compute()
+    if not isolate:
+        return compute()
+    _prepare(glslang, ([job[2]] if job[0] == "file" else [source for _, source in job[1]] for job in jobs))
+    return isolated(compute)
+
+
+def _prepare(glslang: Glslang, sources: Iterable[Iterable[bytes]]) -> None:
+    """The symbol tables of ``sources``' versions, built here before a child is forked to
+    compile them: the child then starts with them (a first compile of #version 430 costs ~75 ms,
+    later ones ~1 ms), and so does every later child of this run."""
+    wait_for_background()  # the library's first use happens on one thread
+    prepare_tables(glslang, (source for group in sources for source in group))
 
 
 def check_in_process(
@@ -231,7 +242,12 @@ def prepare_symbol_tables(compiler: Compiler, sources: Iterable[bytes], wait: bo
     assert compiler.library is not None
     if wait:
         wait_for_background()
-    glslang = load(compiler.library)
+    prepare_tables(load(compiler.library), sources)
+
+
+def prepare_tables(glslang: Glslang, sources: Iterable[bytes]) -> None:
+    """prepare_symbol_tables with the library loaded already; tables built earlier in this
+    process cost a trivial compile each (~1 ms), so a run asks again before every fork."""
     for number, profile in sorted(symbol_table_versions(sources)):
         header = b"" if (number, profile) == (DEFAULT_VERSION, "") else \
             f"#version {number} {profile}".strip().encode() + b"\n"
@@ -264,6 +280,7 @@ def reflect_in_process(compiler: Compiler, shaders: Program) -> Reflection | Non
     except OSError:
         return None
     glslang = load(compiler.library)
+    _prepare(glslang, [[source for _, source in sources]])
     raw = isolated(lambda: glslang.reflection(sources), require_fork=True)
     if raw is None:
         return None
