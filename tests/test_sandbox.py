@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 from shaderlab.sandbox import batch, fork
-from shaderlab.sandbox.job import run_isolated
+from shaderlab.sandbox.job import ChildFailure, run_isolated
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -108,3 +108,18 @@ def test_forked_jobs_end_at_their_limits_with_a_message_naming_the_limit() -> No
 
 def test_jobs_of_a_process_that_must_not_fork_end_at_the_same_limits() -> None:
     _check_job_outcomes(_job_outcomes(forked=False))
+
+
+def _spin_under_own_cpu_limit() -> None:
+    """Lower RLIMIT_CPU below the job's limit, then spin: the kernel's SIGXCPU ends the child
+    before the parent's watch sees its CPU time reach the job's limit."""
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_CPU, (1, 2))
+    while True:
+        pass
+
+
+def test_the_kernels_cpu_signal_is_a_timeout_even_before_the_limit_is_reached() -> None:
+    outcome = run_isolated(_spin_under_own_cpu_limit, (), timeout=30)
+    assert outcome == ChildFailure("timeout", "exceeded the CPU-time limit of 30.0 s")

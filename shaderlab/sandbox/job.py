@@ -135,8 +135,10 @@ def _outcome(ended: fork.Ended, timeout: float, memory_limit: int | None) -> Any
         if kind == "shaderlab":
             raise _rebuild(value)
         return ChildFailure("error", str(value))
-    # RLIMIT_CPU, the kernel's net behind the parent's own watch
-    if ended.signal in (signal.SIGXCPU, signal.SIGKILL) and ended.cpu_seconds >= timeout:
+    # RLIMIT_CPU, the kernel's net behind the parent's own watch: SIGXCPU comes from nothing
+    # else (a parent starved on a loaded machine may see the child's end before its CPU time),
+    # SIGKILL at the hard limit only with the CPU time spent.
+    if ended.signal == signal.SIGXCPU or (ended.signal == signal.SIGKILL and ended.cpu_seconds >= timeout):
         return _timeout_failure(ended, timeout)
     # Mesa does not check every malloc: at the limit it often dies of SIGSEGV instead.
     if memory_limit is not None and ended.peak_data >= _NEAR_LIMIT * memory_limit:
