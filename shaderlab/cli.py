@@ -34,6 +34,7 @@ COMMANDS: dict[str, str] = {
     "rules": "shaderlab.commands.rules",
     "lsp": "shaderlab.commands.lsp",
     "models": "shaderlab.commands.models",
+    "cache": "shaderlab.commands.cache",
 }
 
 
@@ -64,10 +65,11 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     arguments = list(sys.argv[1:] if argv is None else argv)
-    if arguments[:1] != ["lint"]:
+    if arguments[:1] != ["lint"] or not _uncached(arguments):
         return _main(arguments)
     # glslang's start-up (loading it, its symbol tables: ~25 ms) on another thread while the
     # command's modules load and its arguments are parsed (shaderlab.compile.inprocess.warm_up).
+    # Not with the cache: a run whose findings are all in it loads no glslang at all.
     from shaderlab.compile.inprocess import warm_up
     from shaderlab.compile.libglslang import wait_for_background
 
@@ -76,6 +78,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _main(arguments)
     finally:
         wait_for_background()  # never exit while glslang runs on that thread
+
+
+def _uncached(arguments: list[str]) -> bool:
+    from shaderlab.compile.cache import cache_disabled
+
+    return "--no-cache" in arguments or "--driver" in arguments or cache_disabled()
 
 
 def _main(arguments: list[str]) -> int:

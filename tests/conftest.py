@@ -11,6 +11,10 @@ from shaderlab.execute import get_context
 
 pytest_plugins = ("pytester",)
 
+# lint's cache of findings stays out of the other tests (they lint the same files again and again,
+# and some count glslang's work); tests/test_lint_cache.py turns it on where it tests it.
+os.environ.setdefault("SHADERLAB_NO_CACHE", "1")
+
 
 @pytest.fixture(scope="session")
 def _session_gl_context() -> moderngl.Context:

@@ -8,7 +8,8 @@ from pathlib import Path
 from shaderlab.diagnostics import Severity
 from shaderlab.errors import EXIT_FINDINGS, EXIT_OK, EXIT_USAGE, UsageError
 from shaderlab.glsl.stages import Stage, parse_stage_name
-from shaderlab.lint.api import LintResult, lint_paths
+from shaderlab.lint.api import LintResult
+from shaderlab.lint.cache import lint_cached
 from shaderlab.lint.codes import catalog
 from shaderlab.report.lint_formats import FORMATS, LintReport
 from shaderlab.report.output import check_target, write_report
@@ -30,6 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="also compile with this machine's OpenGL driver (in a child process; "
                              "programs are linked, single files only compiled) and report where it "
                              "and glslang disagree (SL801-SL803); glslang decides the exit status")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="neither read nor write the cache of findings (docs/lint.md#cache)")
     fixing = parser.add_mutually_exclusive_group()
     fixing.add_argument("--fix", action="store_true",
                         help="apply the safe fixes (SL201, SL401, SL402, SL403) to the files, then "
@@ -56,7 +59,7 @@ def exit_code(result: LintResult, strict: bool) -> int:
 def run(args: argparse.Namespace) -> int:
     if args.output:
         check_target(Path(args.output), map(Path, args.paths))
-    result = lint_paths(args.paths, stage=args.stage, driver=args.driver)
+    result = _lint(args)
     if args.diff:
         return _show_diff(result)
     if args.fix:
@@ -100,7 +103,15 @@ def _fix(result: LintResult, args: argparse.Namespace) -> LintResult:
     write_fixes(fixes)
     count = sum(len(fix.applied) for fix in fixes)
     print(f"fixed {_findings(count)} in {_files(len(fixes))}", file=sys.stderr)
-    return lint_paths(args.paths, stage=args.stage, driver=args.driver) if fixes else result
+    return _lint(args) if fixes else result
+
+
+def _lint(args: argparse.Namespace) -> LintResult:
+    result, warning = lint_cached(args.paths, args.stage, driver=args.driver, cache=not args.no_cache)
+    if warning is not None and not getattr(args, "cache_warned", False):  # --fix lints twice
+        print(f"shaderlab: warning: {warning}", file=sys.stderr)
+        args.cache_warned = True
+    return result
 
 
 def _findings(count: int) -> str:

@@ -40,14 +40,14 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TypeVar
 
+from shaderlab.compile.discovery import RESOURCES
+from shaderlab.compile.discovery import library_next_to as library_next_to
 from shaderlab.glsl.stages import Stage
 from shaderlab.sandbox import batch
 from shaderlab.sandbox.fork import cores
 
-# The soname is the ABI the structures below were written against (glslang 13.x headers).
-LIBRARY = "libglslang.so.13"
-RESOURCES = "libglslang-default-resource-limits.so.13"
-WHEEL_PREFIX = "cmeel.prefix"  # the wheel installs into site-packages/cmeel.prefix
+# The soname is the ABI the structures below were written against (glslang 13.x headers); where
+# the wheel's library is is shaderlab.compile.discovery's (found without importing ctypes).
 
 # EShLanguage / glslang_stage_t: the same numbering in both interfaces.
 _STAGE_INDEX = {Stage.VERTEX: 0, Stage.TESS_CONTROL: 1, Stage.TESS_EVALUATION: 2,
@@ -99,16 +99,6 @@ _SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "glslang_program_get_info_log": (_S, [_P]),
     "glslang_program_delete": (None, [_P]),
 }
-
-
-def library_next_to(binary: str) -> str | None:
-    """The wheel's library for the wheel's binary (``cmeel.prefix/bin/glslangValidator`` and
-    ``cmeel.prefix/lib/libglslang.so.13``); None for any other binary: it runs as a process."""
-    prefix = Path(binary).resolve().parent.parent
-    lib = prefix / "lib"
-    if prefix.name == WHEEL_PREFIX and (lib / LIBRARY).is_file() and (lib / RESOURCES).is_file():
-        return str(lib / LIBRARY)
-    return None
 
 
 # Plain tuples, so that they cross the pipe from the isolating child (marshal):

@@ -36,14 +36,21 @@ def _read_regular(path: Path) -> bytes:
     except OSError as error:
         raise UsageError(f"cannot read the file: {error.strerror}", path=str(path)) from None
     with os.fdopen(descriptor, "rb") as handle:
-        mode = os.fstat(descriptor).st_mode
+        status = os.fstat(descriptor)
+        mode = status.st_mode
         if stat.S_ISDIR(mode):
             raise UsageError("is a directory, not a shader file", path=str(path))
         if not stat.S_ISREG(mode):
             raise UsageError("not a regular file (a device, FIFO or socket)", path=str(path),
                              hint="name the shader's source file")
         try:
-            data = handle.read(MAX_SOURCE_BYTES + 1)
+            # A buffer of the file's size, not of the limit: read(4 MiB) maps and unmaps 4 MiB
+            # per file (a fifth of linting 200 files from a warm cache). A file that grew
+            # meanwhile is read on up to the limit.
+            wanted = min(status.st_size, MAX_SOURCE_BYTES) + 1
+            data = handle.read(wanted)
+            if len(data) == wanted:
+                data += handle.read(MAX_SOURCE_BYTES + 1 - len(data))
         except OSError as error:
             raise UsageError(f"cannot read the file: {error.strerror}", path=str(path)) from None
     if len(data) > MAX_SOURCE_BYTES:

@@ -14,7 +14,8 @@ checks the other files.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple
 
@@ -28,7 +29,6 @@ from shaderlab.lint.files import (
     group_programs,
     load_shader,
 )
-from shaderlab.lint.part import lint_part
 
 if TYPE_CHECKING:
     from shaderlab.lint.config import Config
@@ -70,12 +70,32 @@ def lint_paths(
     it unless ``config`` is given; ``driver`` also compiles with the GL driver (SL801-SL803);
     ``rules``: all_rules() when not given. ``suppressions=False`` ignores the files' noqa comments
     (grading: a student's comment must not cancel a deduction)."""
+    read = read_files(paths, stage, config)
+    if not read.files:
+        return LintResult([], read.problems, [])
+    compiler = compiler or find_compiler()
+    with glslang_soon(compiler, read.files):  # meanwhile, here: the rules and lint's modules load
+        plan = plan_files(read, config)
+        found = lint_planned(read.files, plan, compiler, rules, read.configs, driver, suppressions)
+    return LintResult(found, [*read.problems, *plan.problems], [f.path for f in read.files],
+                      plan.notes, plan.details)
+
+
+class ReadFiles(NamedTuple):
+    files: list[ShaderFile]  # the files asked for, read
+    configs: dict[Path, Config]  # each file's configuration (partners' are added when planned)
+    problems: list[ShaderlabError]
+    given: Config | None  # the configuration given for every file, if any
+
+
+def read_files(paths: Sequence[str], stage: Stage | None, config: Config | None = None) -> ReadFiles:
+    """The files ``paths`` name or hold, read, with their configurations; what could not be."""
     from shaderlab.lint.config import config_for, extensions
 
     try:
         configs_of_paths = [config or config_for(Path(name)) for name in paths]
     except ShaderlabError as error:
-        return LintResult([], [error], [])
+        return ReadFiles([], {}, [error], config)
     candidates, problems = collect_files(paths, extensions(configs_of_paths))
     files: list[ShaderFile] = []
     configs: dict[Path, Config] = {}
@@ -87,45 +107,33 @@ def lint_paths(
             configs[files[-1].path] = file_config
         except ShaderlabError as error:
             problems.append(error)
-    if not files:
-        return LintResult([], problems, [])
-    compiler = compiler or find_compiler()
-    if compiler.library:
-        from shaderlab.compile.inprocess import prepare_symbol_tables_soon
-        from shaderlab.compile.libglslang import wait_for_background
-
-        prepare_symbol_tables_soon(compiler, (f.text.encode() for f in files))
-        try:  # meanwhile, here: the rules and the rest of lint's modules load
-            found, plan = _lint_loaded(files, compiler, rules, configs, driver, config, suppressions)
-        finally:
-            wait_for_background()
-    else:
-        found, plan = _lint_loaded(files, compiler, rules, configs, driver, config, suppressions)
-    return LintResult(found, [*problems, *plan.problems], [f.path for f in files], plan.notes,
-                      plan.details)
+    return ReadFiles(files, configs, problems, config)
 
 
-def _lint_loaded(files: Sequence[ShaderFile], compiler: Compiler, rules: Mapping[str, Rule] | None,
-                 configs: dict[Path, Config], driver: bool, given: Config | None, suppressions: bool = True,
-                 ) -> tuple[list[Diagnostic], Plan]:
-    """lint_paths once the files are read: their findings (and their partners'), sorted."""
+@contextmanager
+def glslang_soon(compiler: Compiler, files: Sequence[ShaderFile]) -> Iterator[None]:
+    """In-process, glslang's symbol tables for ``files`` are built on another thread while the
+    block runs (the rules load meanwhile); the block ends once that thread has."""
+    if not compiler.library:
+        yield
+        return
+    from shaderlab.compile.inprocess import prepare_symbol_tables_soon
+    from shaderlab.compile.libglslang import wait_for_background
+
+    prepare_symbol_tables_soon(compiler, (f.text.encode() for f in files))
+    try:
+        yield
+    finally:
+        wait_for_background()
+
+
+def plan_files(read: ReadFiles, given: Config | None = None) -> Plan:
+    """The programs of the files read, with their partners' configurations added to
+    ``read.configs``."""
     from shaderlab.lint.config import DEFAULT, config_for
-    from shaderlab.lint.noqa import apply_suppressions
     from shaderlab.lint.programs import plan_programs
 
-    # pre-commit passes only the changed files: phong.frag alone is still linked with the
-    # phong.vert beside it, but only the files asked for are reported on.
-    asked = {str(f.path): f for f in files}
-    # A rule no file's configuration selects is not run (and without AST rules, no AST is read);
-    # a rule off by default (its precision on real code is too low) runs where select names it.
-    every = all_rules() if rules is None else rules
-    off = {code for code, rule in every.items() if not getattr(rule, "enabled_by_default", True)}
-
-    def selected(config: Config, code: str, path: str) -> bool:
-        return config.enabled(code, path) and (code not in off or config.names(code))
-
-    rules = {code: rule for code, rule in every.items()
-             if any(selected(c, code, str(path)) for path, c in configs.items())}
+    configs = read.configs
 
     def config_of(file: ShaderFile) -> Config:
         if file.path not in configs:  # a partner: its own configuration gives its options
@@ -135,9 +143,34 @@ def _lint_loaded(files: Sequence[ShaderFile], compiler: Compiler, rules: Mapping
                 configs[file.path] = DEFAULT
         return configs[file.path]
 
-    plan = plan_programs(files, config_of)
+    plan = plan_programs(read.files, config_of)
     for file in plan.files:
         config_of(file)
+    return plan
+
+
+def lint_planned(asked_files: Sequence[ShaderFile], plan: Plan, compiler: Compiler,
+                 rules: Mapping[str, Rule] | None, configs: Mapping[Path, Config], driver: bool,
+                 suppressions: bool = True, selecting: Sequence[ShaderFile] | None = None,
+                 ) -> list[Diagnostic]:
+    """The findings of ``asked_files``, sorted, linked as ``plan`` says. The rules that run are
+    those the configuration of any of ``selecting`` (default: ``asked_files``) selects."""
+    from shaderlab.lint.noqa import apply_suppressions
+
+    # pre-commit passes only the changed files: phong.frag alone is still linked with the
+    # phong.vert beside it, but only the files asked for are reported on.
+    asked = {str(f.path): f for f in asked_files}
+    # A rule no file's configuration selects is not run (and without AST rules, no AST is read);
+    # a rule off by default (its precision on real code is too low) runs where select names it.
+    every = all_rules() if rules is None else rules
+    off = {code for code, rule in every.items() if not getattr(rule, "enabled_by_default", True)}
+
+    def selected(config: Config, code: str, path: str) -> bool:
+        return config.enabled(code, path) and (code not in off or config.names(code))
+
+    choosing = [(str(f.path), configs[f.path]) for f in (asked_files if selecting is None else selecting)]
+    rules = {code: rule for code, rule in every.items()
+             if any(selected(c, code, path) for path, c in choosing)}
     found = lint_files(plan.files, compiler, rules, configs=configs, driver=driver,
                        linking=(plan.singles, plan.programs))
     by_path = {str(path): c for path, c in configs.items() if str(path) in asked}
@@ -147,9 +180,9 @@ def _lint_loaded(files: Sequence[ShaderFile], compiler: Compiler, rules: Mapping
 
     reported = [d for d in found if d.path in asked and enabled(d.code, d.path)]
     if not suppressions:
-        return sorted(reported, key=Diagnostic.sort_key), plan
+        return sorted(reported, key=Diagnostic.sort_key)
     diagnostics = apply_suppressions(reported, {p: f.text for p, f in asked.items()}, enabled)
-    return sorted(diagnostics, key=Diagnostic.sort_key), plan
+    return sorted(diagnostics, key=Diagnostic.sort_key)
 
 
 def lint_files(
@@ -159,6 +192,8 @@ def lint_files(
 ) -> list[Diagnostic]:
     """Every finding for ``files``, linked as ``linking`` says ((singles, programs); by stem
     when not given)."""
+    # lint_part is imported here, not with this module: a run served by the cache never needs it
+    from shaderlab.lint.part import lint_part
     from shaderlab.lint.shares import lint_in_shares, shares
 
     singles, programs = group_programs(files) if linking is None else linking

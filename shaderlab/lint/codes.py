@@ -7,6 +7,7 @@ table of docs/rules.md.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import NamedTuple
 
 from shaderlab.diagnostics import Severity
@@ -26,8 +27,20 @@ class RuleInfo(NamedTuple):
     summary: str
 
 
+# The catalog as the same code built it before, kept by lint's cache (shaderlab.lint.cache): with
+# it, checking a configuration's codes and writing a report import no rule.
+_PRELOADED: dict[str, RuleInfo] = {}
+
+
+def preload_catalog(found: Mapping[str, RuleInfo]) -> None:
+    _PRELOADED.clear()
+    _PRELOADED.update(found)
+
+
 def catalog() -> dict[str, RuleInfo]:
     """code -> RuleInfo: glslang's codes, then the rules, then SL900."""
+    if _PRELOADED:
+        return dict(_PRELOADED)
     from shaderlab.compile.messages import GLSLANG_CODES
     from shaderlab.lint.rules import RULES
 

@@ -13,6 +13,8 @@ passed over, as ruff and black do). Keys::
     "legacy/*.frag" = ["SL202"]      # globs relative to the pyproject.toml's folder
     [tool.shaderlab.stages]
     ".vsh" = "vertex"                # extra extensions and their stages
+    cache = true                     # lint's cache of findings (shaderlab.lint.cache)
+    cache-dir = ".shaderlab_cache"   # where, relative to the pyproject (default: that one)
     [tool.shaderlab.programs]        # the programs to link (default: files with one stem)
     phong = ["shaders/common.vert", "shaders/phong.frag"]   # relative to the pyproject, globs too
 
@@ -40,7 +42,7 @@ from shaderlab.errors import ConfigError
 from shaderlab.glsl.stages import STAGE_NAMES, Stage
 
 KEYS = ("select", "ignore", "per-file-ignores", "stages", "include", "defines", "target-version",
-        "programs")
+        "programs", "cache", "cache-dir")
 _CODE = re.compile(r"^[A-Z]{2}\d{0,3}$")
 _VERSION = re.compile(r"^(?:100|110|120|130|300 es|310 es|320 es|"
                       r"(?:140|150|330|400|410|420|430|440|450|460)(?: core| compatibility)?)$")
@@ -61,6 +63,8 @@ class Config(NamedTuple):
     # [tool.shaderlab.programs]: (name, (pattern, ...), line), resolved by shaderlab.lint.programs
     programs: tuple[tuple[str, tuple[str, ...], int | None], ...] = ()
     declares_programs: bool = False  # the table is there (even empty): no pairing by stem
+    cache: bool = True  # lint's cache of findings (shaderlab.lint.cache)
+    cache_dir: Path | None = None  # where it is, instead of the project's .shaderlab_cache
 
     def enabled(self, code: str, path: str) -> bool:
         if self.select and not any(code.startswith(prefix) for prefix in self.select):
@@ -169,7 +173,44 @@ def _parse(table: Mapping[str, Any], where: _Where) -> Config:
         target_version=_target(table.get("target-version"), where),
         programs=_programs(table.get("programs", {}), where),
         declares_programs="programs" in table,
+        cache=_cache(table.get("cache", True), where),
+        cache_dir=_cache_dir(table.get("cache-dir"), where),
     )
+
+
+def cache_settings(folder: str) -> tuple[bool, Path | None]:
+    """``cache`` and ``cache-dir`` of the [tool.shaderlab] that applies to ``folder``, read apart
+    from the rest of the table: the cache is opened before the table's rule codes are checked
+    (with the catalog of codes the cache keeps). A table that does not parse gives the defaults;
+    linting the files reports its error."""
+    for candidate in pyprojects_above(folder):
+        import tomllib
+
+        path = Path(candidate)
+        text = path.read_text(encoding="utf-8", errors="replace")
+        try:
+            table = tomllib.loads(text).get("tool", {}).get("shaderlab")
+        except tomllib.TOMLDecodeError:
+            return True, None
+        if table is not None:
+            where = _Where(path, text)
+            return _cache(table.get("cache", True), where), _cache_dir(table.get("cache-dir"), where)
+    return True, None
+
+
+def _cache(value: Any, where: _Where) -> bool:
+    if not isinstance(value, bool):
+        raise where.error("cache", f"expected true or false, got {value!r}")
+    return value
+
+
+def _cache_dir(value: Any, where: _Where) -> Path | None:
+    if value is None:
+        return None
+    if not isinstance(value, str) or not value:
+        raise where.error("cache-dir", f"expected a folder, got {value!r}",
+                          hint="a path relative to this pyproject.toml's folder")
+    return where.path.parent / value
 
 
 def _strings(value: Any, key: str, where: _Where) -> tuple[str, ...]:

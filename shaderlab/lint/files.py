@@ -77,10 +77,11 @@ def find_partners(files: Sequence[ShaderFile]) -> list[ShaderFile]:
     for (folder, stem), stages in given.items():
         # One directory listing per folder instead of a stat per candidate name: for a
         # pre-commit run over many files this was most of lint's own time.
-        if folder not in listings:
-            listings[folder] = _names_in(folder)
+        listing = listings.get(folder)
+        if listing is None:
+            listing = listings[folder] = _names_in(folder)
         for stage, name in _partner_names(stem):
-            if stage in stages or name.lower() not in listings[folder]:
+            if name.lower() not in listing or stage in stages:
                 continue  # is_file() below still decides (and case-insensitive disks agree)
             path = folder / name
             if os.path.abspath(path) in known or not path.is_file():
@@ -101,13 +102,14 @@ def _names_in(folder: Path) -> set[str]:
 
 
 def _partner_names(stem: str) -> Iterable[tuple[Stage, str]]:
-    for extension, stage in EXTENSION_STAGE.items():
-        if stage in LINKABLE:
-            yield stage, stem + extension
-    for suffix, stage in NAME_SUFFIX_STAGE.items():
-        if stage in LINKABLE:
-            yield stage, f"{stem}.{suffix}.glsl"
-            yield stage, f"{stem}_{suffix}.glsl"
+    return [(stage, stem + tail) for stage, tail in _PARTNER_TAILS]
+
+
+_PARTNER_TAILS = (  # what follows a stem in the name of a partner of each stage
+    *((stage, extension) for extension, stage in EXTENSION_STAGE.items() if stage in LINKABLE),
+    *((stage, tail) for suffix, stage in NAME_SUFFIX_STAGE.items() if stage in LINKABLE
+      for tail in (f".{suffix}.glsl", f"_{suffix}.glsl")),
+)
 
 
 def collect_files(
