@@ -18,6 +18,11 @@ and link them through ``shaderlab.compile.api.check_shaders``; Python's start an
 included): it separates the compiler backend's cost from the rules' (the rules import
 their families and walk every file's AST in Python).
 
+The cache of findings (docs/lint.md#cache), in-process backend, with bytecode: "cold" runs pass
+``--no-cache``; "cold, writing the cache" starts from an empty cache folder each time (what the
+entries cost to write); "warm" finds every file's findings in the cache (target: <= 0.5 x bare
+glslang).
+
 All commands of one repeat run back to back, round-robin, so that a busy machine slows them
 alike; figures are the best of N wall times, and the median.
 
@@ -30,17 +35,19 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from shaderlab.compile import BACKEND_VAR, find_compiler, glslang_version
+from shaderlab.compile.cache import CACHE_DIR_VAR, NO_CACHE_VAR
 
 VERTEX = """#version 330 core
 layout(location = 0) in vec3 position;
@@ -136,21 +143,33 @@ def lint_env(cache: Path | None, backend: str) -> dict[str, str]:
     return env
 
 
-def measure(commands: dict[str, tuple[list[str], dict[str, str] | None]], repeat: int) -> dict[str, list[float]]:
+def measure(commands: dict[str, tuple[list[str], dict[str, str] | None]], repeat: int,
+            before: dict[str, Callable[[], None]] | None = None) -> dict[str, list[float]]:
+    """Each command's wall times; ``before[label]`` runs ahead of each run of that command,
+    untimed."""
     times: dict[str, list[float]] = {label: [] for label in commands}
     for _ in range(repeat):
         for label, (argv, env) in commands.items():
+            if before and label in before:
+                before[label]()
             times[label].append(wall_time(argv, env))
     return times
+
+
+def cache_env(env: dict[str, str], folder: Path) -> dict[str, str]:
+    return {**env, CACHE_DIR_VAR: str(folder)}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--files", type=int, default=200)
+    parser.add_argument("--cache-only", action="store_true",
+                        help="only bare glslang, cold lint and the cache's runs (in-process, .pyc)")
     args = parser.parse_args(argv)
     compiler = find_compiler()
-    shaderlab = [str(Path(sys.executable).parent / "shaderlab"), "lint"]
+    lint = [str(Path(sys.executable).parent / "shaderlab"), "lint"]
+    shaderlab = [*lint, "--no-cache"]
     compile_only = [sys.executable, "-c", COMPILE_ONLY]
     print(f"glslangValidator {glslang_version(compiler)}, {os.cpu_count()} cores, best of {args.repeat} "
           f"(median), load average {os.getloadavg()[0]:.1f} at start")
@@ -179,6 +198,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             commands[f"bare {paired}"] = ([compiler.path, *files], compiler.child_env())
             for backend in BACKENDS:
                 for how in CACHES:
+                    if args.cache_only and (backend, how) != (BACKENDS[0], CACHES[0]):
+                        continue
                     env = lint_env(cache if how == CACHES[0] else None, backend)
                     commands[f"lint {paired} {backend} {how}"] = ([*shaderlab, *files], env)
                     commands[f"compile {paired} {backend} {how}"] = ([*compile_only, *files], env)
@@ -186,13 +207,37 @@ def main(argv: Sequence[str] | None = None) -> int:
             for how in CACHES:
                 env = lint_env(cache if how == CACHES[0] else None, backend)
                 commands[f"one {backend} {how}"] = ([*shaderlab, one], env)
+        if args.cache_only:
+            commands = {k: v for k, v in commands.items() if k.startswith(("bare", "lint True", "lint False"))}
         commands["python start"] = ([sys.executable, "-c", "pass"], lint_env(cache, BACKENDS[0]))
         commands["bare one"] = ([compiler.path, one], compiler.child_env())
-        times = measure(commands, args.repeat)
+        before = cache_commands(commands, lint, corpora, Path(tmp), lint_env(cache, BACKENDS[0]))
+        times = measure(commands, args.repeat, before)
+        if args.cache_only:
+            return report_cache(times, args.files)
         analysis = analysis_cpu([Path(name) for name in corpora[False]])
     code = report(times, args.files)
+    code = max(code, report_cache(times, args.files))
     floor(times, analysis)
     return code
+
+
+def cache_commands(commands: dict[str, tuple[list[str], dict[str, str] | None]], lint: list[str],
+                   corpora: dict[bool, list[str]], tmp: Path, env: dict[str, str],
+                   ) -> dict[str, Callable[[], None]]:
+    """The cache's commands for both corpora (filled in ``commands``), and what runs before each
+    run of one: the cold, writing run starts from a cache without lint entries (the identities
+    of shaderlab's code and of glslang, hashed once per installation, stay)."""
+    before: dict[str, Callable[[], None]] = {}
+    env = {k: v for k, v in env.items() if k != NO_CACHE_VAR}
+    for paired, files in corpora.items():
+        warm, writing = tmp / f"warm-cache-{paired}", tmp / f"writing-cache-{paired}"
+        wall_time([*lint, *files], cache_env(env, warm))  # fills it
+        wall_time([*lint, *files], cache_env(env, writing))
+        commands[f"warm {paired}"] = ([*lint, *files], cache_env(env, warm))
+        commands[f"writing {paired}"] = ([*lint, *files], cache_env(env, writing))
+        before[f"writing {paired}"] = lambda folder=writing / "lint": shutil.rmtree(folder, ignore_errors=True)
+    return before
 
 
 def analysis_cpu(files: list[Path]) -> float:
@@ -219,9 +264,32 @@ def floor(times: dict[str, list[float]], analysis: float) -> None:
           f"({analysis / cores * 1000:.1f} ms on {cores} cores, imports and I/O not counted)")
 
 
+def _ms(times: dict[str, list[float]], label: str) -> str:
+    return f"{min(times[label]) * 1000:7.1f} ms ({statistics.median(times[label]) * 1000:6.1f})"
+
+
+def report_cache(times: dict[str, list[float]], count: int) -> int:
+    """The cache's figures: cold, cold writing the entries, warm; 1 when warm misses its target."""
+    ok = True
+    print(f"the cache of findings, in-process, {CACHES[0]}, {count} files (best, median):")
+    for paired in (False, True):
+        bare = min(times[f"bare {paired}"])
+        cold = min(times[f"lint {paired} {BACKENDS[0]} {CACHES[0]}"])
+        writing, warm = min(times[f"writing {paired}"]), min(times[f"warm {paired}"])
+        print(f"    {'linked pairs' if paired else 'no pairs':12}: glslang bare {_ms(times, f'bare {paired}')}; "
+              f"cold (--no-cache) {_ms(times, f'lint {paired} {BACKENDS[0]} {CACHES[0]}')}; cold, writing "
+              f"the cache {_ms(times, f'writing {paired}')} = {writing / cold:4.2f} x cold; warm "
+              f"{_ms(times, f'warm {paired}')} = {warm / bare:4.2f} x bare (target <= 0.5), "
+              f"{cold / warm:4.1f} x faster than cold")
+        ok = ok and warm / bare <= 0.5
+    print(f"    python -c pass {_ms(times, 'python start')} = {min(times['python start']) / min(times['bare False']):4.2f}"
+          " x bare (no pairs)")
+    return 0 if ok else 1
+
+
 def report(times: dict[str, list[float]], count: int) -> int:
     def ms(label: str) -> str:
-        return f"{min(times[label]) * 1000:7.1f} ms ({statistics.median(times[label]) * 1000:6.1f})"
+        return _ms(times, label)
 
     ok = True
     for paired in (False, True):

@@ -20,6 +20,7 @@ from shaderlab.compile.cache import (
     PRUNE_AFTER_DAYS,
     Store,
     cache_folder,
+    common_folder,
     glslang_identity,
 )
 from shaderlab.compile.project import pyprojects_above
@@ -240,13 +241,16 @@ def test_the_folder_is_the_projects_or_the_users(tmp_path: Path, monkeypatch: py
     (tmp_path / "repo" / "sub" / "pyproject.toml").write_text("")
     (tmp_path / "loose").mkdir()
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
-    assert cache_folder([str(tmp_path / "repo" / "sub" / "deep")]) == tmp_path / "repo" / "sub" / ".shaderlab_cache"
-    assert cache_folder([str(tmp_path / "repo" / "a.frag"), str(tmp_path / "repo" / "sub")]) == \
-        tmp_path / "repo" / ".shaderlab_cache"
+    def folder(*paths: Path) -> Path:
+        return cache_folder(common_folder([str(p) for p in paths]))
+
+    repo = tmp_path / "repo"
+    assert folder(repo / "sub" / "deep", repo / "sub" / "x.frag") == repo / "sub" / ".shaderlab_cache"
+    assert folder(repo / "a.frag", repo / "sub") == repo / ".shaderlab_cache"
     if not any((p / "pyproject.toml").exists() or (p / ".git").exists() for p in tmp_path.parents):
-        assert cache_folder([str(tmp_path / "loose")]) == tmp_path / "xdg" / "shaderlab"
+        assert folder(tmp_path / "loose") == tmp_path / "xdg" / "shaderlab"
     monkeypatch.setenv("SHADERLAB_CACHE_DIR", str(tmp_path / "given"))
-    assert cache_folder([str(tmp_path / "loose")]) == tmp_path / "given"
+    assert folder(tmp_path / "loose") == tmp_path / "given"
 
 
 def test_the_glslang_identity_is_its_content_not_its_place(tmp_path: Path) -> None:

@@ -211,28 +211,27 @@ def _write_atomically(path: str, data: bytes) -> None:
         raise
 
 
-def cache_folder(paths: Sequence[str], configured: Path | None = None) -> Path:
-    """Where the cache of a run over ``paths`` lives (see the module's docstring)."""
+def cache_folder(common: str, configured: Path | None = None) -> Path:
+    """Where the cache of a run over files whose common folder is ``common`` lives (see the
+    module's docstring)."""
     given = os.environ.get(CACHE_DIR_VAR)
     if given:
         return Path(given)
     if configured is not None:
         return configured
-    root = project_root(common_folder(paths))
+    root = project_root(common)
     return Path(root, FOLDER_NAME) if root is not None else user_cache_folder()
 
 
 def common_folder(paths: Sequence[str]) -> str:
     """The deepest folder holding every one of ``paths`` (the working folder for none)."""
-    folders = [_folder_of(os.path.abspath(p)) for p in paths] or [os.getcwd()]
+    if not paths:
+        return os.getcwd()
     try:
-        return os.path.commonpath(folders)
+        common = os.path.commonpath([os.path.abspath(p) for p in paths])
     except ValueError:  # no common path (other drives)
-        return folders[0]
-
-
-def _folder_of(path: str) -> str:
-    return path if os.path.isdir(path) else os.path.dirname(path)
+        common = os.path.abspath(paths[0])
+    return common if os.path.isdir(common) else os.path.dirname(common)
 
 
 def project_root(folder: str) -> str | None:

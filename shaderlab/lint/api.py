@@ -90,7 +90,7 @@ class ReadFiles(NamedTuple):
 
 def read_files(paths: Sequence[str], stage: Stage | None, config: Config | None = None) -> ReadFiles:
     """The files ``paths`` name or hold, read, with their configurations; what could not be."""
-    from shaderlab.lint.config import config_for, extensions
+    from shaderlab.lint.config import config_for, config_for_file, extensions
 
     try:
         configs_of_paths = [config or config_for(Path(name)) for name in paths]
@@ -101,7 +101,7 @@ def read_files(paths: Sequence[str], stage: Stage | None, config: Config | None 
     configs: dict[Path, Config] = {}
     for path in candidates:
         try:
-            file_config = config or config_for(path)
+            file_config = config or config_for_file(path)  # collect_files gives no folder
             mapped = file_config.stages.get(path.suffix.lower())
             files.append(load_shader(path, mapped or stage))
             configs[files[-1].path] = file_config

@@ -82,8 +82,9 @@ def cache_of(paths: Sequence[str]) -> tuple[Path, Store | None]:
     """The cache folder of a run over ``paths``, and its store (None where ``cache = false``)."""
     from shaderlab.lint.config import cache_settings
 
-    enabled, configured = cache_settings(common_folder(paths))
-    folder = cache_folder(paths, configured)
+    common = common_folder(paths)
+    enabled, configured = cache_settings(common)
+    folder = cache_folder(common, configured)
     return folder, Store(folder) if enabled else None
 
 
@@ -170,6 +171,7 @@ class _Keys:
                                         glslang_identity(compiler, store), options]))
         self.configs = configs
         self.members: dict[tuple[int, tuple[str, ...]], bytes | None] = {}
+        self.shown: dict[int, str] = {}  # a configuration's repr, by its id
 
     def key(self, file: ShaderFile, programs: Sequence[Sequence[ShaderFile]]) -> bytes | None:
         folders = tuple(dict.fromkeys(str(folder) for f in [file, *(m for p in programs for m in p)]
@@ -188,9 +190,11 @@ class _Keys:
             text = file.text.encode()
             includes = _include_state(file.path, file.text, folders) \
                 if _INCLUDE.search(file.text) else []
+            config = self.configs[file.path]
+            shown = self.shown.get(id(config)) or self.shown.setdefault(id(config), repr(config))
             self.members[memo] = None if includes is None else digest(repr((
-                str(file.path), os.path.abspath(file.path), file.stage.value,
-                self.configs[file.path], includes)).encode() + b"\0" + text)
+                str(file.path), os.path.abspath(file.path), file.stage.value, shown,
+                includes)).encode() + b"\0" + text)
         return self.members[memo]
 
 

@@ -99,6 +99,11 @@ def config_for(path: Path) -> Config:
     return _config_in(start_folder(path))
 
 
+def config_for_file(path: Path) -> Config:
+    """config_for a path that is not a folder, without asking the file system which it is."""
+    return _config_in(os.path.dirname(os.path.abspath(path)))
+
+
 @lru_cache(maxsize=256)
 def _config_in(folder: str) -> Config:
     for candidate in pyprojects_above(folder):
