@@ -194,6 +194,7 @@ def test_no_cache_the_variable_and_the_setting_neither_read_nor_write(
         monkeypatch: pytest.MonkeyPatch) -> None:
     folder = project / ".shaderlab_cache"
     lint(capsys, "--no-cache", "shaders")
+    lint(capsys, "--driver", "shaders/phong.frag")  # the GL driver is not in the key: never cached
     monkeypatch.setenv("SHADERLAB_NO_CACHE", "1")
     lint(capsys, "shaders")
     monkeypatch.delenv("SHADERLAB_NO_CACHE")
@@ -302,17 +303,34 @@ def test_a_warm_run_loads_no_glslang_no_rule_and_forks_nothing(project: Path) ->
     script = (
         "import os, sys\n"
         "def no_fork():\n    raise AssertionError('forked')\n"
-        "os.fork = no_fork\n"
+        "if sys.argv[1] == 'warm':\n    os.fork = no_fork\n"
         "from shaderlab.cli import main\n"
         "code = main(['lint', '--format', 'sarif', 'shaders'])\n"
-        "heavy = ('numpy', 'multiprocessing', 'subprocess', 'shaderlab.lint.rules',\n"
+        "heavy = ('numpy', 'multiprocessing', 'moderngl', 'subprocess', 'shaderlab.lint.rules',\n"
         "         'shaderlab.compile.inprocess', 'shaderlab.lint.part')\n"
         "print(code, sorted(m for m in heavy if m in sys.modules))\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "SHADERLAB_NO_CACHE"}
-    cold = subprocess.run([sys.executable, "-m", "shaderlab", "lint", "shaders"], cwd=project, env=env,
-                          capture_output=True, text=True, check=False)
-    assert cold.returncode == 1, cold.stderr
-    warm = subprocess.run([sys.executable, "-c", script], cwd=project, env=env, capture_output=True,
-                          text=True, check=False)
+    cold, warm = (subprocess.run([sys.executable, "-c", script, run], cwd=project, env=env,
+                                 capture_output=True, text=True, check=False) for run in ("cold", "warm"))
+    # lit.frag's #include goes to a glslangValidator process, cold
+    assert cold.stdout.splitlines()[-1] == ("1 ['shaderlab.compile.inprocess', 'shaderlab.lint.part', "
+                                            "'shaderlab.lint.rules', 'subprocess']"), cold.stderr
     assert warm.stdout.splitlines()[-1] == "1 []", warm.stderr
+
+
+def test_a_files_findings_do_not_depend_on_the_other_files_linted(tmp_path: Path) -> None:
+    # An entry is reused whatever else a run lints; what lets it be: a file's findings depend on
+    # its programs and its configuration only, not on the rules other files' configurations
+    # select (these two select different rules, the AST rules among them).
+    from shaderlab.lint.api import lint_paths
+
+    for name, selection in (("a", 'select = ["GL", "SL101"]'), ("b", 'select = ["SL2", "SL3", "SL9"]')):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "pyproject.toml").write_text(f"[tool.shaderlab]\n{selection}\n")
+        for file, text in (("phong.vert", VERTEX), ("phong.frag", FRAGMENT), ("broken.frag", BROKEN)):
+            (tmp_path / name / file).write_text(text)
+    alone = [d for name in "ab" for d in lint_paths([str(tmp_path / name)]).diagnostics]
+    together = lint_paths([str(tmp_path / "a"), str(tmp_path / "b")]).diagnostics
+    assert together == alone
+    assert {d.code for d in alone} >= {"GL003", "SL101", "SL301"}
