@@ -33,7 +33,8 @@ def test_unknown_key_names_the_key_file_and_line(tmp_path: Path) -> None:
         load_config(tmp_path / "pyproject.toml")
     assert str(caught.value) == (
         f"{tmp_path}/pyproject.toml:6: [tool.shaderlab] ignor: unknown key (hint: expected one of: "
-        "select, ignore, per-file-ignores, stages, include, defines, target-version, programs)")
+        "select, ignore, per-file-ignores, stages, include, defines, target-version, programs, cache, "
+        "cache-dir)")
 
 
 def test_bad_values_are_config_errors_with_the_key(tmp_path: Path) -> None:
