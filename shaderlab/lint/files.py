@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import itertools
 import os
+import stat
 from collections.abc import Iterable, Mapping, Sequence
 from functools import cached_property
 from pathlib import Path
@@ -121,14 +122,18 @@ def collect_files(
     problems: list[ShaderlabError] = []
     for name in paths:
         path = Path(name)
-        if path.is_dir():
+        try:
+            mode: int | None = os.stat(name).st_mode  # one call for "is it a folder, is it there"
+        except (OSError, ValueError):
+            mode = None
+        if mode is not None and stat.S_ISDIR(mode):
             inside = _shaders_in(path, tuple(extra_extensions), problems)
             if not inside and not problems:
                 problems.append(UsageError(
                     "no shader files in this directory", path=name,
                     hint="shader files end in " + " ".join(SHADER_EXTENSIONS)))
             found.extend(inside)
-        elif path.exists() or path.is_symlink():
+        elif mode is not None or path.is_symlink():
             # load_shader says what is wrong with it, a broken link included; a C# source handed
             # over by pre-commit is not a shader
             if not name.lower().endswith(SHARED_EXTENSIONS) or _says_glsl(path):
