@@ -51,6 +51,7 @@ CACHEDIR_TAG = ("Signature: 8a477f597d28d172789f06886806bc55\n"
 _CHECK = 16  # bytes of BLAKE2b over an entry's payload, in front of it
 _PRUNED = ".pruned"  # in a namespace folder: its time is that of the last pruning
 _TEMPORARY = ".tmp"
+IDENTITY = "identity"  # the namespace of the identities' content digests
 
 
 def digest(data: bytes) -> bytes:
@@ -299,7 +300,7 @@ def _contents_digest(store: Store, files: Sequence[str], names: Sequence[str]) -
         except OSError:
             stats.append((name, -1, -1, -1))
     memo_key = marshal.dumps(stats)
-    known = store.get("identity", memo_key)
+    known = store.get(IDENTITY, memo_key)
     if known is not None and len(known) == 16:
         return known
     whole = blake2b(digest_size=16)
@@ -311,5 +312,5 @@ def _contents_digest(store: Store, files: Sequence[str], names: Sequence[str]) -
         except OSError:
             whole.update(b"\0missing")
     found_digest = whole.digest()
-    store.put("identity", memo_key, found_digest)
+    store.put(IDENTITY, memo_key, found_digest)
     return found_digest

@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING
 from shaderlab.compile import find_compiler
 from shaderlab.compile.cache import (
     CACHE_FORMAT,
+    IDENTITY,
     Store,
     cache_disabled,
     cache_folder,
@@ -113,6 +114,7 @@ def _lint_with(store: Store, paths: Sequence[str], stage: Stage | None) -> LintR
         if not has_catalog:
             store.put(NAMESPACE, catalog_key, _encode_catalog(catalog()))
         store.prune(NAMESPACE)
+        store.prune(IDENTITY)  # a fresh install of the same code adds an entry there
     return LintResult(sorted(found, key=Diagnostic.sort_key), [*read.problems, *plan.problems],
                       [f.path for f in read.files], plan.notes, plan.details)
 
