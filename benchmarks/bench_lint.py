@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -152,8 +153,17 @@ def measure(commands: dict[str, tuple[list[str], dict[str, str] | None]], repeat
         for label, (argv, env) in commands.items():
             if before and label in before:
                 before[label]()
+            used = _children_cpu()
             times[label].append(wall_time(argv, env))
+            # CPU time too (the process and every child it waited for): less at the mercy of a
+            # busy machine than wall time, for telling small differences apart
+            times.setdefault(f"{label} cpu", []).append(_children_cpu() - used)
     return times
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def cache_env(env: dict[str, str], folder: Path) -> dict[str, str]:
@@ -281,9 +291,17 @@ def report_cache(times: dict[str, list[float]], count: int) -> int:
               f"the cache {_ms(times, f'writing {paired}')} = {writing / cold:4.2f} x cold; warm "
               f"{_ms(times, f'warm {paired}')} = {warm / bare:4.2f} x bare (target <= 0.5), "
               f"{cold / warm:4.1f} x faster than cold")
+        cpu = {label: min(times[f"{label} cpu"]) for label in
+               (f"bare {paired}", f"lint {paired} {BACKENDS[0]} {CACHES[0]}", f"writing {paired}",
+                f"warm {paired}")}
+        bare_cpu, cold_cpu, writing_cpu, warm_cpu = cpu.values()
+        print(f"    {'':12}  CPU time (best): bare {bare_cpu * 1000:.1f} ms, cold {cold_cpu * 1000:.1f}, "
+              f"writing {writing_cpu * 1000:.1f} = {writing_cpu / cold_cpu:4.2f} x cold, warm "
+              f"{warm_cpu * 1000:.1f} = {warm_cpu / bare_cpu:4.2f} x bare")
         ok = ok and warm / bare <= 0.5
-    print(f"    python -c pass {_ms(times, 'python start')} = {min(times['python start']) / min(times['bare False']):4.2f}"
-          " x bare (no pairs)")
+    start, start_cpu = min(times["python start"]), min(times["python start cpu"])
+    print(f"    python -c pass {_ms(times, 'python start')} = {start / min(times['bare False']):4.2f} x bare "
+          f"(no pairs); CPU {start_cpu * 1000:.1f} ms = {start_cpu / min(times['bare False cpu']):4.2f} x bare")
     return 0 if ok else 1
 
 
