@@ -207,6 +207,13 @@ def test_no_cache_the_variable_and_the_setting_neither_read_nor_write(
     (project / "pyproject.toml").write_text('[tool.shaderlab]\ncache-dir = "build/lint-cache"\n')
     lint(capsys, "shaders")
     assert len(linted) == 2 and (project / "build" / "lint-cache" / "lint").is_dir()
+    (project / "pyproject.toml").write_text('[tool.shaderlab]\ncache-dir = "."\n')
+    code, out, err = lint(capsys, "shaders/broken.frag")
+    assert (code, out) == (2, "0 files checked, no problems; 1 could not be checked\n")
+    assert err == (f"shaderlab: error: {project}/pyproject.toml:2: [tool.shaderlab] cache-dir: is the "
+                   "project's own folder (hint: give the cache a folder of its own, e.g. "
+                   '".shaderlab_cache")\n')
+    assert not (project / ".gitignore").exists()
 
 
 def test_an_unwritable_cache_folder_costs_one_warning(

@@ -124,7 +124,8 @@ class Store:
             with os.scandir(folder) as entries:
                 for entry in entries:
                     limit = DAY if entry.name.endswith(_TEMPORARY) else PRUNE_AFTER_DAYS * DAY
-                    if entry.name != _PRUNED and entry.stat().st_mtime < now - limit:
+                    if entry.name != _PRUNED and _ours(entry.name) and \
+                            entry.stat().st_mtime < now - limit:
                         os.unlink(entry.path)
                         removed += 1
         except OSError:
@@ -135,6 +136,8 @@ class Store:
         """Remove every entry and the files this store made; the folder too once empty. Only
         what shaderlab writes is removed (a cache-dir set to a project folder loses nothing else)."""
         entries = size = 0
+        if _read(self.root / "CACHEDIR.TAG") != CACHEDIR_TAG.encode():
+            return Cleared(self.root, 0, 0)  # not a folder this store made
         try:
             namespaces = [e for e in os.scandir(self.root) if e.is_dir(follow_symlinks=False)]
         except OSError:
@@ -147,11 +150,12 @@ class Store:
                         os.unlink(entry.path)
                         entries += entry.name != _PRUNED
             _remove_empty(namespace.path)
-        for name in (".gitignore", "CACHEDIR.TAG"):
-            try:
-                os.unlink(self.root / name)
-            except OSError:
-                pass
+        for name, text in ((".gitignore", GITIGNORE), ("CACHEDIR.TAG", CACHEDIR_TAG)):
+            if _read(self.root / name) == text.encode():  # a project's own .gitignore stays
+                try:
+                    os.unlink(self.root / name)
+                except OSError:
+                    pass
         _remove_empty(str(self.root))
         return Cleared(self.root, entries, size)
 
@@ -185,6 +189,13 @@ def _ours(name: str) -> bool:
     """An entry (a hex digest), a temporary file of one, or the pruning marker."""
     stem = name.split(".", 1)[0]
     return name == _PRUNED or (len(stem) == 32 and all(c in "0123456789abcdef" for c in stem))
+
+
+def _read(path: Path) -> bytes | None:
+    try:
+        return path.read_bytes()
+    except OSError:
+        return None
 
 
 def _remove_empty(folder: str) -> None:

@@ -215,7 +215,12 @@ def _cache_dir(value: Any, where: _Where) -> Path | None:
     if not isinstance(value, str) or not value:
         raise where.error("cache-dir", f"expected a folder, got {value!r}",
                           hint="a path relative to this pyproject.toml's folder")
-    return where.path.parent / value
+    folder = where.path.parent / value
+    if os.path.realpath(folder) == os.path.realpath(where.path.parent):
+        # the cache writes a .gitignore of "*" and a CACHEDIR.TAG into its folder
+        raise where.error("cache-dir", "is the project's own folder",
+                          hint='give the cache a folder of its own, e.g. ".shaderlab_cache"')
+    return folder
 
 
 def _strings(value: Any, key: str, where: _Where) -> tuple[str, ...]:
