@@ -313,7 +313,7 @@ def test_a_warm_run_loads_no_glslang_no_rule_and_forks_nothing(project: Path) ->
         "if sys.argv[1] == 'warm':\n    os.fork = no_fork\n"
         "from shaderlab.cli import main\n"
         "code = main(['lint', '--format', 'sarif', 'shaders'])\n"
-        "heavy = ('numpy', 'multiprocessing', 'moderngl', 'subprocess', 'shaderlab.lint.rules',\n"
+        "heavy = ('numpy', 'multiprocessing', 'moderngl', 'subprocess', 'dataclasses', 'shaderlab.lint.rules',\n"
         "         'shaderlab.compile.inprocess', 'shaderlab.lint.part')\n"
         "print(code, sorted(m for m in heavy if m in sys.modules))\n"
     )
@@ -321,8 +321,9 @@ def test_a_warm_run_loads_no_glslang_no_rule_and_forks_nothing(project: Path) ->
     cold, warm = (subprocess.run([sys.executable, "-c", script, run], cwd=project, env=env,
                                  capture_output=True, text=True, check=False) for run in ("cold", "warm"))
     # lit.frag's #include goes to a glslangValidator process, cold
-    assert cold.stdout.splitlines()[-1] == ("1 ['shaderlab.compile.inprocess', 'shaderlab.lint.part', "
-                                            "'shaderlab.lint.rules', 'subprocess']"), cold.stderr
+    assert cold.stdout.splitlines()[-1] == ("1 ['dataclasses', 'shaderlab.compile.inprocess', "
+                                            "'shaderlab.lint.part', 'shaderlab.lint.rules', "
+                                            "'subprocess']"), cold.stderr
     assert warm.stdout.splitlines()[-1] == "1 []", warm.stderr
 
 
