@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import itertools
 import os
+import stat
 from collections.abc import Iterable, Mapping, Sequence
 from functools import cached_property
 from pathlib import Path
@@ -77,10 +78,11 @@ def find_partners(files: Sequence[ShaderFile]) -> list[ShaderFile]:
     for (folder, stem), stages in given.items():
         # One directory listing per folder instead of a stat per candidate name: for a
         # pre-commit run over many files this was most of lint's own time.
-        if folder not in listings:
-            listings[folder] = _names_in(folder)
+        listing = listings.get(folder)
+        if listing is None:
+            listing = listings[folder] = _names_in(folder)
         for stage, name in _partner_names(stem):
-            if stage in stages or name.lower() not in listings[folder]:
+            if name.lower() not in listing or stage in stages:
                 continue  # is_file() below still decides (and case-insensitive disks agree)
             path = folder / name
             if os.path.abspath(path) in known or not path.is_file():
@@ -101,13 +103,14 @@ def _names_in(folder: Path) -> set[str]:
 
 
 def _partner_names(stem: str) -> Iterable[tuple[Stage, str]]:
-    for extension, stage in EXTENSION_STAGE.items():
-        if stage in LINKABLE:
-            yield stage, stem + extension
-    for suffix, stage in NAME_SUFFIX_STAGE.items():
-        if stage in LINKABLE:
-            yield stage, f"{stem}.{suffix}.glsl"
-            yield stage, f"{stem}_{suffix}.glsl"
+    return [(stage, stem + tail) for stage, tail in _PARTNER_TAILS]
+
+
+_PARTNER_TAILS = (  # what follows a stem in the name of a partner of each stage
+    *((stage, extension) for extension, stage in EXTENSION_STAGE.items() if stage in LINKABLE),
+    *((stage, tail) for suffix, stage in NAME_SUFFIX_STAGE.items() if stage in LINKABLE
+      for tail in (f".{suffix}.glsl", f"_{suffix}.glsl")),
+)
 
 
 def collect_files(
@@ -119,14 +122,18 @@ def collect_files(
     problems: list[ShaderlabError] = []
     for name in paths:
         path = Path(name)
-        if path.is_dir():
+        try:
+            mode: int | None = os.stat(name).st_mode  # one call for "is it a folder, is it there"
+        except (OSError, ValueError):
+            mode = None
+        if mode is not None and stat.S_ISDIR(mode):
             inside = _shaders_in(path, tuple(extra_extensions), problems)
             if not inside and not problems:
                 problems.append(UsageError(
                     "no shader files in this directory", path=name,
                     hint="shader files end in " + " ".join(SHADER_EXTENSIONS)))
             found.extend(inside)
-        elif path.exists() or path.is_symlink():
+        elif mode is not None or path.is_symlink():
             # load_shader says what is wrong with it, a broken link included; a C# source handed
             # over by pre-commit is not a shader
             if not name.lower().endswith(SHARED_EXTENSIONS) or _says_glsl(path):
