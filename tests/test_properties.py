@@ -190,20 +190,37 @@ def test_a_passing_property_judges_all_its_examples_in_one_gpu_call(
     assert len(calls) == 2 and calls[1] == 2 * prop.cases
 
 
-def test_with_a_database_each_example_is_one_gpu_call(gl_context: moderngl.Context, tmp_path: Path,
-                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+def test_with_a_database_a_stored_failure_is_replayed_first(gl_context: moderngl.Context, tmp_path: Path,
+                                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    spec = _spec_copy(tmp_path, PHONG, ["light_behind"], examples=8)
+    shader = WRONG / "phong_light_position_as_direction.frag"
+    dev = CheckOptions(isolate=False, profile="shaderlab-dev")
+    found = _property(_check(spec, shader, dev), "light_behind")
+    assert found.status == "failed" and found.failure is not None
+    calls = _count_gpu_calls(monkeypatch)
+    again = _property(_check(spec, shader, dev), "light_behind")
+    # The spec's cases, then the stored minimal example once: nothing drawn, nothing shrunk.
+    assert len(calls) == 2 and calls[1] == 2 * found.failure.batch
+    assert (again.examples, again.failure) == (1, found.failure)
+
+
+def test_with_a_database_a_passing_run_is_judged_in_bulk_too(gl_context: moderngl.Context, tmp_path: Path,
+                                                             monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(tmp_path)
     calls = _count_gpu_calls(monkeypatch)
     result = _check(_spec_copy(tmp_path, PHONG, ["light_behind"], examples=8), None,
                     CheckOptions(isolate=False, profile="shaderlab-dev"))
     prop = _property(result, "light_behind")
-    assert len(calls) == 1 + prop.examples == 9
-    assert sum(calls[1:]) == 2 * prop.cases
+    assert prop.passed and prop.examples == 8
+    assert len(calls) == 2 and calls[1] == 2 * prop.cases
+    assert not (tmp_path / ".hypothesis").exists()  # nothing failed: nothing stored
 
 
-def test_the_second_pass_replays_the_first_and_runs_only_from_the_first_suspect(
+def test_only_the_first_failing_example_and_its_shrink_steps_run_alone(
         gl_context: moderngl.Context, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     from shaderlab.properties import bulk
+    from shaderlab.properties.generate import key
     from shaderlab.properties.runner import Evaluator
 
     judged: list[tuple[list[bytes], set[int]]] = []
@@ -212,11 +229,11 @@ def test_the_second_pass_replays_the_first_and_runs_only_from_the_first_suspect(
 
     def recording_candidates(evaluator, prop, plan, batches):  # type: ignore[no-untyped-def]
         found = candidates(evaluator, prop, plan, batches)
-        judged.append(([bulk.key(b) for b in batches], found))
+        judged.append(([key(b) for b in batches], found))
         return found
 
     def recording_example(self, prop, plan, batch):  # type: ignore[no-untyped-def]
-        evaluated.append(bulk.key(batch))
+        evaluated.append(key(batch))
         return example(self, prop, plan, batch)
 
     monkeypatch.setattr(bulk, "candidates", recording_candidates)
@@ -227,9 +244,25 @@ def test_the_second_pass_replays_the_first_and_runs_only_from_the_first_suspect(
     assert prop.status == "failed" and prop.failure is not None and prop.failure.batch == 1
     (keys, suspects), = judged
     first = min(suspects)
-    assert evaluated[0] == keys[first]  # every example before it came back from the bulk verdicts
+    assert evaluated[0] == keys[first]  # every example before it passed in the bulk judgement
+    assert len(evaluated) == len(set(evaluated))  # a batch the shrinker retries is looked up, not run again
     # One GPU call for the cases, one for the bulk, then one per example judged on its own.
     assert len(calls) == 2 + len(evaluated)
+    assert prop.examples == len(set(keys[:first]) | set(evaluated))  # distinct examples, each counted once
+
+
+def test_a_passing_run_never_loads_hypothesis(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    script = ("import sys\n"
+              "from pathlib import Path\n"
+              "from shaderlab.check.run import CheckOptions, check_spec\n"
+              f"result = check_spec(Path({str(PHONG)!r}), options=CheckOptions(isolate=False))\n"
+              "assert result.passed and len(result.properties) == 6, result.message\n"
+              "print(sorted(m for m in sys.modules if m.split('.')[0] == 'hypothesis'))\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path, check=False)
+    assert (done.returncode, done.stdout, done.stderr) == (0, "[]\n", "")
 
 
 def test_properties_run_in_the_isolated_child(gl_context: moderngl.Context, tmp_path: Path) -> None:

@@ -29,7 +29,6 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
-from hypothesis import strategies as st
 
 from shaderlab.errors import SpecError
 from shaderlab.spec.cases import CaseTable, evaluate_values
@@ -214,27 +213,49 @@ def _units(raw: bytes, width: int) -> np.ndarray:
     return np.frombuffer(raw, dtype=">u2").astype(np.float64).reshape(-1, width) / UNIT_SCALE
 
 
-def batch_strategy(plan: BatchPlan, batch: int) -> st.SearchStrategy[Batch]:
+# An example's choices, in the order the strategy draws them: [example bytes], size index, skip,
+# seed, [scale bytes] (the bracketed ones only when the plan has such parameters). They are
+# Hypothesis' own choice sequence for the strategy, so a generated example can be handed to its
+# shrinker as it is (shaderlab.properties.shrink).
+Choices = tuple[int | bytes, ...]
+
+
+def size_count(batch: int) -> int:
+    """How many size options there are: 1..batch once each, then the full batch FULL_BATCH_WEIGHT x batch times."""
+    return batch + FULL_BATCH_WEIGHT * batch
+
+
+def size_of(index: int, batch: int) -> int:
+    return index + 1 if index < batch else batch
+
+
+def simplest(plan: BatchPlan) -> Choices:
+    """The all-zero choices: one case, every parameter 0 (Hypothesis' first example too)."""
+    return (*([bytes(2 * plan.example_extra)] if plan.example_extra else []), 0, 0, 0,
+            *([bytes(plan.case_width)] if plan.case_width else []))
+
+
+def batch_of(plan: BatchPlan, batch: int, choices: Choices) -> Batch:
+    """The batch a choice sequence stands for."""
+    items = list(choices)
+    example = _units(items.pop(0), 1).reshape(-1) if plan.example_extra else np.zeros(0)  # type: ignore[arg-type]
+    size, skip, seed = (int(v) for v in items[:3])
     width = plan.case_width
-    sizes = st.sampled_from(list(range(1, batch + 1)) + [batch] * (FULL_BATCH_WEIGHT * batch))
-    scales = st.binary(min_size=width, max_size=width)
-    skips = st.integers(0, batch - 1)
-    seeds = st.integers(0, SEED_LIMIT)
-    example_bytes = st.binary(min_size=2 * plan.example_extra, max_size=2 * plan.example_extra)
+    rows = np.random.default_rng(seed).random((batch, width))
+    if width:
+        levels = np.frombuffer(items[3], dtype=np.uint8)  # type: ignore[arg-type]
+        rows *= np.minimum(levels / SCALE_LEVELS, 1.0)
+    chosen = (skip + np.arange(size_of(size, batch))) % batch
+    return Batch(rows[chosen], example)
 
-    @st.composite
-    def draw(draw: Any) -> Batch:
-        example = _units(draw(example_bytes), 1).reshape(-1) if plan.example_extra else np.zeros(0)
-        size = draw(sizes)
-        skip = draw(skips)
-        rows = np.random.default_rng(draw(seeds)).random((batch, width))
-        if width:
-            levels = np.frombuffer(draw(scales), dtype=np.uint8)
-            rows *= np.minimum(levels / SCALE_LEVELS, 1.0)
-        chosen = (skip + np.arange(size)) % batch
-        return Batch(rows[chosen], example)
 
-    return draw()
+def with_one_row(plan: BatchPlan, batch: int, choices: Choices, row: int) -> Choices:
+    """The choices of a batch of one case: row ``row`` (0-based) of the batch ``choices`` draw."""
+    items = list(choices)
+    at = 1 if plan.example_extra else 0
+    items[at] = 0  # size 1
+    items[at + 1] = (int(items[at + 1]) + row) % batch
+    return tuple(items)
 
 
 # -- expanding a batch into values ------------------------------------------------------------

@@ -1,13 +1,11 @@
-"""Judge many Hypothesis examples in one GPU call.
+"""Judge many examples of a property in one GPU call.
 
-A GPU call has a fixed cost (~1 ms on llvmpipe: buffers, target, read-back), so 200 examples of
-256 cases cost several times one call of 51,200. But Hypothesis' generate phase does not depend
-on the verdicts until an example fails: a first Hypothesis pass only records the batches it draws,
-this module judges them all in a few big calls, and only if some example has a failing case does a
-second pass (same seed, same sequence) run for real, taking the recorded verdicts of the examples
-that passed and calling the GPU for the rest and for every shrink step.
-
-A profile with an example database skips this (its replayed failures must run for real first).
+A GPU call has a fixed cost (~1 ms on llvmpipe: buffers, target, read-back), and expanding a
+batch's values has one too, so 25 examples of 256 cases cost several times one table of 6,400.
+Every example of a run is drawn before any is judged (shaderlab.properties.generate), so they are
+expanded and judged together: the cases of all examples in one table, each run of the property
+(its variants) over that table, every run in one GPU call, and one comparison. An example with a
+case outside the tolerance is a suspect, judged again on its own, exactly as a single example.
 """
 from __future__ import annotations
 
@@ -20,10 +18,7 @@ from shaderlab.properties.checks import Property
 
 BULK_CASES = 1 << 18  # cases per call, over all runs: bounds the child's memory like a big spec
 
-
-def key(batch: Batch) -> bytes:
-    """The identity of an example: its parameters, exactly."""
-    return batch.cases.tobytes() + b"|" + batch.example.tobytes()
+Values = dict[str, np.ndarray]
 
 
 def _groups(batches: Sequence[Batch], runs: int) -> list[list[int]]:
@@ -46,25 +41,53 @@ def candidates(evaluator: object, prop: Property, plan: BatchPlan, batches: Sequ
     """
     if not batches:
         return set()
-    runs = len(evaluator.runs(prop, plan, batches[0])[0])  # type: ignore[attr-defined]
+    runs = len(prop.variants(evaluator.context, *_probe(evaluator, plan, batches[0])))  # type: ignore[attr-defined]
     found: set[int] = set()
     for group in _groups(batches, runs):
         found |= _judge_group(evaluator, prop, plan, [batches[i] for i in group], group)
     return found
 
 
+def _probe(evaluator: object, plan: BatchPlan, batch: Batch) -> tuple[Values, np.ndarray, np.ndarray]:
+    """A one-case slice of a batch, enough for a property to say how many runs it makes."""
+    one = Batch(batch.cases[:1], batch.example)
+    first = evaluator.expander(plan).values(one)  # type: ignore[attr-defined]
+    return first, one.cases[:, plan.case_width - plan.case_extra:], one.example
+
+
+def runs_of(evaluator: object, prop: Property, plan: BatchPlan, batches: Sequence[Batch]) -> list[Values]:
+    """The values of every run over all the batches' cases, in order: the property's variants
+    come from each batch with its own example parameters; each run is expanded once for all."""
+    joined = Batch(np.concatenate([b.cases for b in batches]), batches[0].example)
+    if prop.example_params == 0:  # the variants read per-case parameters only: one batch of all
+        return list(evaluator.runs(prop, plan, joined)[0])  # type: ignore[attr-defined]
+    expander = evaluator.expander(plan)  # type: ignore[attr-defined]
+    first = expander.values(joined)
+    total = joined.count
+    extra = plan.case_width - plan.case_extra
+    per_batch = []
+    start = 0
+    for b in batches:
+        stop = start + b.count
+        own = {name: array[start:stop] if array.shape[0] == total else array for name, array in first.items()}
+        per_batch.append(prop.variants(evaluator.context, own, b.cases[:, extra:], b.example))  # type: ignore[attr-defined]
+        start = stop
+    runs = []
+    for k, overrides in enumerate(per_batch[0]):
+        if not overrides:
+            runs.append(first)
+            continue
+        joined_overrides = {name: np.concatenate([np.broadcast_to(v[k][name], (b.count, *v[k][name].shape[1:]))
+                                                  for v, b in zip(per_batch, batches)])
+                            for name in overrides}
+        runs.append(expander.values(joined, joined_overrides))
+    return runs
+
+
 def _judge_group(evaluator: object, prop: Property, plan: BatchPlan, batches: list[Batch],
                  indices: list[int]) -> set[int]:
     counts = np.array([b.count for b in batches])
-    if prop.example_params == 0:
-        # The variants read per-case parameters only: expand all batches as one.
-        joined = Batch(np.concatenate([b.cases for b in batches]), batches[0].example)
-        runs, _ = evaluator.runs(prop, plan, joined)  # type: ignore[attr-defined]
-    else:
-        per_batch = [evaluator.runs(prop, plan, b)[0] for b in batches]  # type: ignore[attr-defined]
-        runs = [{name: np.concatenate([np.broadcast_to(r[k][name], (b.count, *r[k][name].shape[1:]))
-                                       for r, b in zip(per_batch, batches)])
-                 for name in per_batch[0][k]} for k in range(len(per_batch[0]))]
+    runs = runs_of(evaluator, prop, plan, batches)
     comparison, _ = evaluator.judge(prop, runs, int(counts.sum()), ())  # type: ignore[attr-defined]
     if comparison.missing:
         return set(indices)

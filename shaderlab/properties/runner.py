@@ -1,10 +1,10 @@
-"""Run a spec's properties with Hypothesis on the GPU; every example is one batch of cases.
+"""Run a spec's properties on the GPU; every example is one batch of cases.
 
 Runs inside the isolated child that already ran the spec's cases (``run_cases_and_properties``),
-so the context and the linked program are reused and a runaway shader is still killed. Without an
-example database the generated examples are first judged together (shaderlab.properties.bulk);
-a second Hypothesis pass, one GPU call per example, runs only when some example fails, to find it
-again and shrink it.
+so the context and the linked program are reused and a runaway shader is still killed. A
+property's examples are drawn first (shaderlab.properties.generate) and judged together
+(shaderlab.properties.bulk); only when one fails is Hypothesis loaded, to shrink it one GPU call
+per step (shaderlab.properties.shrink).
 """
 from __future__ import annotations
 
@@ -12,9 +12,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from hypothesis import given
-from hypothesis import seed as hypothesis_seed
-from hypothesis.errors import HypothesisException
 
 from shaderlab.compare.expect import Expectations, expectations
 from shaderlab.compare.results import (
@@ -33,10 +30,11 @@ from shaderlab.properties import bulk
 from shaderlab.properties.batches import (
     Batch,
     BatchPlan,
+    Choices,
     Expander,
-    batch_strategy,
     case_table,
     plan_batches,
+    with_one_row,
 )
 from shaderlab.properties.checks import (
     PROPERTIES,
@@ -45,7 +43,8 @@ from shaderlab.properties.checks import (
     check_needs,
     make_context,
 )
-from shaderlab.properties.profiles import RunSettings, resolve
+from shaderlab.properties.generate import Drawn, draw_examples, key
+from shaderlab.properties.profiles import RunSettings, draw_seed, stores_failures
 from shaderlab.properties.yaml_case import case_yaml
 from shaderlab.spec.cases import CaseTable, uniform_values
 from shaderlab.spec.model import Spec
@@ -106,8 +105,11 @@ class Evaluator:
     def plan(self, prop: Property) -> BatchPlan:
         check_needs(prop, self.context)
         plan = plan_batches(self.spec, prop.case_params, prop.example_params)
-        self._expanders.setdefault(plan, Expander(self.spec, plan))
+        self.expander(plan)
         return plan
+
+    def expander(self, plan: BatchPlan) -> Expander:
+        return self._expanders.setdefault(plan, Expander(self.spec, plan))
 
     def example(self, prop: Property, plan: BatchPlan, batch: Batch) -> Example:
         runs, changed = self.runs(prop, plan, batch)
@@ -117,7 +119,7 @@ class Evaluator:
 
     def runs(self, prop: Property, plan: BatchPlan, batch: Batch) -> tuple[list[dict[str, np.ndarray]], tuple[str, ...]]:
         """The values of every run of a batch, and the names run 0 overrides."""
-        expander = self._expanders.setdefault(plan, Expander(self.spec, plan))
+        expander = self.expander(plan)
         first = expander.values(batch)
         drawn_width = plan.case_width - plan.case_extra
         variants = prop.variants(self.context, first, batch.cases[:, drawn_width:], batch.example)
@@ -166,8 +168,20 @@ class Evaluator:
         return np.asarray(values[name], dtype=np.float64).reshape(-1) * scale
 
 
-class _Fails(Exception):
-    """Raised inside the Hypothesis test so it shrinks; never leaves this module."""
+ROW_TRIES = 4  # failing rows of the first failing example tried as one-case starts for the shrinker
+
+
+@dataclass
+class Tally:
+    """The distinct examples judged (a repeated one is looked up, not judged again) and their cases."""
+
+    judged: dict[bytes, Example | None] = field(default_factory=dict)
+    cases: int = 0
+
+    def add(self, batch: Batch, result: Example | None) -> None:
+        if key(batch) not in self.judged:
+            self.cases += batch.count
+        self.judged[key(batch)] = result
 
 
 def run_property(evaluator: Evaluator, name: str) -> PropertyResult:
@@ -175,59 +189,59 @@ def run_property(evaluator: Evaluator, name: str) -> PropertyResult:
     assert settings_ is not None
     prop = PROPERTIES[name]
     plan = evaluator.plan(prop)
-    examples = evaluator.job.run.examples or settings_.examples
-    chosen, seed = resolve(evaluator.job.run, examples)
-    calls = [0, 0]
+    run = evaluator.job.run
+    label = f"{evaluator.spec.path.name}:{name}"
+    seed = draw_seed(run)
+    tally = Tally()
     last: list[tuple[Batch, Example]] = []
-    recording: list[Batch] | None = [] if chosen.database is None else None
-    passed: set[bytes] = set()  # examples the bulk judgement cleared
+    fields = {"name": name, "doc": prop.doc, "seed": seed, "profile": run.profile}
 
-    def test(batch: Batch) -> None:
-        if recording is not None:
-            recording.append(batch)
-            return
-        calls[0] += 1
-        calls[1] += batch.count
-        if bulk.key(batch) in passed:
-            return
-        result = evaluator.example(prop, plan, batch)
+    def fails(batch: Batch) -> bool:
+        """One example judged on its own (or looked up: the shrinker retries equal batches)."""
+        known = tally.judged.get(key(batch))
+        result = known if known is not None else evaluator.example(prop, plan, batch)
+        tally.add(batch, result)
         if result.failed:
             last[:] = [(batch, result)]
-            raise _Fails
+        return result.failed
 
-    test.__name__ = f"property_{name}"
-    test.__qualname__ = f"property_{name}"
-    # Hypothesis keys the example database, and seeds a derandomized run, by the test's digest: one
-    # per spec file name and property, so a checkout elsewhere draws the same examples.
-    test._hypothesis_internal_add_digest = f"{evaluator.spec.path.name}:{name}".encode()  # type: ignore[attr-defined]
-    runner = given(batch_strategy(plan, settings_.batch))(test)
-    if seed is None:
-        runner = chosen(runner)
-    elif evaluator.job.run.seed is not None:  # a replay: Hypothesis' @seed leaves the database out
-        runner = hypothesis_seed(seed)(chosen(runner))
-    else:  # a fresh random run keeps the profile's database, and its seed is reported for replay
-        runner = chosen(hypothesis_seed(seed)(runner))
-    if recording is not None:
-        runner()  # draws every example, judges none
-        suspects = bulk.candidates(evaluator, prop, plan, recording)
-        if not suspects:
-            return PropertyResult(status=PASSED, examples=len(recording), cases=sum(b.count for b in recording),
-                                  name=name, doc=prop.doc, seed=seed, profile=evaluator.job.run.profile)
-        passed.update(bulk.key(b) for i, b in enumerate(recording) if i not in suspects)
-        recording = None  # the second pass replays the same examples, for real from the first suspect
-    fields = {"name": name, "doc": prop.doc, "seed": seed, "profile": evaluator.job.run.profile}
-    try:
-        runner()
-    except _Fails:
-        batch, result = last[0]
-        return PropertyResult(status=FAILED, examples=calls[0], cases=calls[1],
-                              failure=_failure(evaluator, prop, batch, result), **fields)  # type: ignore[arg-type]
-    except HypothesisException as error:  # Flaky: the shader answered differently on a replay
-        text = str(error).strip().splitlines()
-        return PropertyResult(status=FAILED, examples=calls[0], cases=calls[1],
-                              message=f"Hypothesis could not replay the failure: {text[0] if text else error}",
-                              **fields)  # type: ignore[arg-type]
-    return PropertyResult(status=PASSED, examples=calls[0], cases=calls[1], **fields)  # type: ignore[arg-type]
+    def finish(outcome: str | None) -> PropertyResult:
+        counts = {"examples": len(tally.judged), "cases": tally.cases}
+        if outcome is None:
+            batch, result = last[0]
+            return PropertyResult(status=FAILED, failure=_failure(evaluator, prop, batch, result),
+                                  **counts, **fields)  # type: ignore[arg-type]
+        message = "Hypothesis could not replay the failure" if outcome == "passed" else outcome
+        return PropertyResult(status=FAILED, message=message, **counts, **fields)  # type: ignore[arg-type]
+
+    database = None
+    if stores_failures(run):
+        from shaderlab.properties import shrink
+
+        database = shrink.stored_database()
+        if shrink.has_stored(database, label):  # a failure found before is tried first
+            outcome = shrink.shrink(plan, settings_.batch, label, fails, (), database)
+            if outcome != "passed":
+                return finish(outcome)
+    drawn = draw_examples(plan, settings_.batch, run.examples or settings_.examples, label, seed)
+    suspects = bulk.candidates(evaluator, prop, plan, [d.batch for d in drawn])
+    for index, example in enumerate(drawn):
+        if index not in suspects:
+            tally.add(example.batch, None)
+        elif fails(example.batch):
+            from shaderlab.properties import shrink
+
+            starts = _starts(plan, settings_.batch, example, last[0][1])
+            return finish(shrink.shrink(plan, settings_.batch, label, fails, starts, database))
+    return PropertyResult(status=PASSED, examples=len(tally.judged), cases=tally.cases,
+                          **fields)  # type: ignore[arg-type]
+
+
+def _starts(plan: BatchPlan, batch: int, example: Drawn, result: Example) -> list[Choices]:
+    """Where the shrinker starts: the failing example's first failing cases alone, then the whole
+    example (Hypothesis keeps the first of them that fails)."""
+    rows = np.flatnonzero(result.comparison.failed)[:ROW_TRIES]
+    return [with_one_row(plan, batch, example.choices, int(row)) for row in rows] + [example.choices]
 
 
 def _failure(evaluator: Evaluator, prop: Property, batch: Batch, result: Example) -> PropertyFailure:
