@@ -23,7 +23,6 @@ the same float64 inputs (and float32 GPU inputs) when pasted under ``cases:``.
 """
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any
@@ -281,9 +280,15 @@ class Expander:
         self._fixed: dict[frozenset[str], dict[str, np.ndarray]] = {}
         self._moving: dict[frozenset[str], set[str]] = {}
         self._read: dict[frozenset[str], tuple[str, ...]] = {}
+        self._reached: dict[frozenset[str], set[str]] = {}
 
-    def values(self, batch: Batch, overrides: Mapping[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+    def values(self, batch: Batch, overrides: Mapping[str, np.ndarray] | None = None,
+               base: Mapping[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+        """Every value of the batch's cases. ``base``, the same batch's values without overrides,
+        saves evaluating again what the overrides do not reach."""
         overrides = overrides or {}
+        if base is not None and overrides:
+            return self._overridden(batch, overrides, base)
         merged = definitions(self.spec, self.plan, batch)
         key = frozenset(overrides)
         if key not in self._moving:
@@ -299,6 +304,25 @@ class Expander:
             needed[name] = Value(name, line, domain=Given(quantize(array)))  # type: ignore[arg-type]
         rng = np.random.default_rng(0)  # nothing is sampled: every domain is Mapped or Given
         return {**fixed, **evaluate_values(self.spec, needed, batch.count, rng)}
+
+    def _overridden(self, batch: Batch, overrides: Mapping[str, np.ndarray],
+                    base: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Only the values that depend on an override are evaluated again; the rest are base's."""
+        key = frozenset(overrides)
+        reached = self._reached.get(key)
+        if reached is None:
+            reached = self._reached[key] = self._dependents(set(key))
+        merged = definitions(self.spec, self.plan, batch)
+        needed = {name: merged[name] for name in reached if name in merged and name not in overrides}
+        values = {**self.spec.uniforms, **self.spec.inputs}
+        for name in {d for name in needed for d in values[name].depends_on if d not in reached}:
+            needed[name] = Value(name, merged[name].line, domain=Given(base[name]))  # type: ignore[arg-type]
+        for name, array in overrides.items():
+            line = merged[name].line if name in merged else 1
+            needed[name] = Value(name, line, domain=Given(quantize(array)))  # type: ignore[arg-type]
+        rng = np.random.default_rng(0)  # nothing is sampled: every domain is Mapped or Given
+        evaluated = evaluate_values(self.spec, needed, batch.count, rng)
+        return {**base, **{name: array for name, array in evaluated.items() if name in reached}}
 
     def _reads(self, key: frozenset[str], moving: set[str]) -> tuple[str, ...]:
         """Fixed values that moving ones depend on."""
@@ -329,14 +353,18 @@ class Expander:
         return self._fixed[key]
 
 
-@functools.lru_cache(maxsize=8)
+_NAMES: list[str] = []  # 'case 1', 'case 2', ...: grown once, sliced for every table
+
+
 def _labels(count: int) -> tuple[tuple[str, ...], tuple[None, ...]]:
-    return tuple(f"case {i + 1}" for i in range(count)), (None,) * count
+    if len(_NAMES) < count:
+        _NAMES.extend(f"case {i + 1}" for i in range(len(_NAMES), count))
+    return tuple(_NAMES[:count]), (None,) * count
 
 
 def case_table(values: Mapping[str, np.ndarray], count: int) -> CaseTable:
-    """Cases named 'case 1', 'case 2', ... (the report finds a failing case's row by its name)."""
-    full = {name: np.ascontiguousarray(np.broadcast_to(a, (count, *a.shape[1:])), dtype=np.float64)
-            for name, a in values.items()}
+    """Cases named 'case 1', 'case 2', ... (the report finds a failing case's row by its name).
+    A value with one row stays one row, broadcast (as a spec's constants are in its own table)."""
+    full = {name: np.broadcast_to(np.asarray(a, dtype=np.float64), (count, *np.shape(a)[1:])) for name, a in values.items()}
     names, lines = _labels(count)
     return CaseTable(count, names, lines, full)

@@ -80,7 +80,7 @@ def runs_of(evaluator: object, prop: Property, plan: BatchPlan, batches: Sequenc
         joined_overrides = {name: np.concatenate([np.broadcast_to(v[k][name], (b.count, *v[k][name].shape[1:]))
                                                   for v, b in zip(per_batch, batches)])
                             for name in overrides}
-        runs.append(expander.values(joined, joined_overrides))
+        runs.append(expander.values(joined, joined_overrides, first))
     return runs
 
 

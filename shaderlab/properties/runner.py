@@ -123,7 +123,7 @@ class Evaluator:
         first = expander.values(batch)
         drawn_width = plan.case_width - plan.case_extra
         variants = prop.variants(self.context, first, batch.cases[:, drawn_width:], batch.example)
-        runs = [first if not overrides else expander.values(batch, overrides) for overrides in variants]
+        runs = [first if not overrides else expander.values(batch, overrides, first) for overrides in variants]
         return runs, tuple(variants[0])
 
     def judge(self, prop: Property, runs: list[dict[str, np.ndarray]], count: int,
@@ -150,8 +150,7 @@ class Evaluator:
         count = first.count
         if len(runs) == 1:
             return [self.evaluate_table(first).outputs]
-        joined = {name: np.concatenate([np.broadcast_to(r[name], (count, *r[name].shape[1:])) for r in runs])
-                  for name in runs[0]}
+        joined = {name: _joined([r[name] for r in runs], count) for name in runs[0]}
         outcome = self.evaluate_table(case_table(joined, count * len(runs)))
         return [{name: array[k * count:(k + 1) * count] for name, array in outcome.outputs.items()}
                 for k in range(len(runs))]
@@ -166,6 +165,14 @@ class Evaluator:
         if model is not None and "shininess_scale" in model.options:
             scale = float(model.options["shininess_scale"])
         return np.asarray(values[name], dtype=np.float64).reshape(-1) * scale
+
+
+def _joined(arrays: Sequence[np.ndarray], count: int) -> np.ndarray:
+    """One value over every run's cases; the same single row in every run stays one row."""
+    if arrays[0].shape[0] == 1 and all(a is arrays[0] or (a.shape[0] == 1 and np.array_equal(a, arrays[0]))
+                                       for a in arrays[1:]):
+        return arrays[0]
+    return np.concatenate([np.broadcast_to(a, (count, *a.shape[1:])) for a in arrays])
 
 
 ROW_TRIES = 4  # failing rows of the first failing example tried as one-case starts for the shrinker
