@@ -23,12 +23,12 @@ from shaderlab.properties.batches import (
     Batch,
     BatchPlan,
     Choices,
-    batch_of,
+    batches_of,
     simplest,
     size_count,
 )
 
-REDRAWS = 4  # a repeated example is drawn again up to this many times per example asked for
+REDRAWS = 4  # rounds of drawing again the examples that repeated one drawn before
 
 
 @dataclass(frozen=True)
@@ -49,27 +49,31 @@ def digest(label: str) -> int:
     return int.from_bytes(hashlib.sha256(label.encode()).digest()[:8], "big")
 
 
-def _choices(rng: np.random.Generator, plan: BatchPlan, batch: int) -> Choices:
-    example = [rng.bytes(2 * plan.example_extra)] if plan.example_extra else []
-    size = int(rng.integers(0, size_count(batch)))
-    skip = int(rng.integers(0, batch))
-    seed = int(rng.integers(0, SEED_LIMIT, endpoint=True))
-    scales = [rng.bytes(plan.case_width)] if plan.case_width else []
-    return (*example, size, skip, seed, *scales)
+def _choices(rng: np.random.Generator, plan: BatchPlan, batch: int, count: int) -> list[Choices]:
+    """``count`` uniform choice sequences, drawn column by column."""
+    example = rng.integers(0, 256, (count, 2 * plan.example_extra), dtype=np.uint8)
+    sizes = rng.integers(0, size_count(batch), count)
+    skips = rng.integers(0, batch, count)
+    seeds = rng.integers(0, SEED_LIMIT, count, endpoint=True)
+    scales = rng.integers(0, 256, (count, plan.case_width), dtype=np.uint8)
+    return [(*([example[i].tobytes()] if plan.example_extra else []), int(sizes[i]), int(skips[i]), int(seeds[i]),
+             *([scales[i].tobytes()] if plan.case_width else [])) for i in range(count)]
 
 
 def draw_examples(plan: BatchPlan, batch: int, examples: int, label: str, seed: int | None) -> list[Drawn]:
     """``examples`` distinct examples (fewer when the domain has fewer), the simplest first."""
+    if examples <= 0:
+        return []
     rng = np.random.default_rng([digest(label)] + ([] if seed is None else [seed]))
     drawn: list[Drawn] = []
     seen: set[bytes] = set()
-    choices = simplest(plan)
-    for _ in range(examples * REDRAWS):
+    pending = [simplest(plan)] + _choices(rng, plan, batch, examples - 1)
+    for _ in range(REDRAWS):
+        for choices, made in zip(pending, batches_of(plan, batch, pending)):
+            if len(drawn) < examples and key(made) not in seen:
+                seen.add(key(made))
+                drawn.append(Drawn(made, choices))
         if len(drawn) == examples:
             break
-        made = batch_of(plan, batch, choices)
-        if key(made) not in seen:
-            seen.add(key(made))
-            drawn.append(Drawn(made, choices))
-        choices = _choices(rng, plan, batch)
+        pending = _choices(rng, plan, batch, examples - len(drawn))
     return drawn
