@@ -72,6 +72,8 @@ def runs_of(evaluator: object, prop: Property, plan: BatchPlan, batches: Sequenc
         own = {name: array[start:stop] if array.shape[0] == total else array for name, array in first.items()}
         per_batch.append(prop.variants(evaluator.context, own, b.cases[:, extra:], b.example))  # type: ignore[attr-defined]
         start = stop
+    if any([set(o) for o in v] != [set(o) for o in per_batch[0]] for v in per_batch[1:]):
+        return _runs_one_by_one(evaluator, prop, plan, batches)  # the examples override different names
     runs = []
     for k, overrides in enumerate(per_batch[0]):
         if not overrides:
@@ -82,6 +84,13 @@ def runs_of(evaluator: object, prop: Property, plan: BatchPlan, batches: Sequenc
                             for name in overrides}
         runs.append(expander.values(joined, joined_overrides, first))
     return runs
+
+
+def _runs_one_by_one(evaluator: object, prop: Property, plan: BatchPlan, batches: Sequence[Batch]) -> list[Values]:
+    per_batch = [evaluator.runs(prop, plan, b)[0] for b in batches]  # type: ignore[attr-defined]
+    return [{name: np.concatenate([np.broadcast_to(r[k][name], (b.count, *r[k][name].shape[1:]))
+                                   for r, b in zip(per_batch, batches)])
+             for name in per_batch[0][k]} for k in range(len(per_batch[0]))]
 
 
 def _judge_group(evaluator: object, prop: Property, plan: BatchPlan, batches: list[Batch],
