@@ -37,6 +37,7 @@ class Drawn:
 
     batch: Batch
     choices: Choices
+    key: bytes  # key(batch)
 
 
 def key(batch: Batch) -> bytes:
@@ -70,9 +71,10 @@ def draw_examples(plan: BatchPlan, batch: int, examples: int, label: str, seed: 
     pending = [simplest(plan)] + _choices(rng, plan, batch, examples - 1)
     for _ in range(REDRAWS):
         for choices, made in zip(pending, batches_of(plan, batch, pending)):
-            if len(drawn) < examples and key(made) not in seen:
-                seen.add(key(made))
-                drawn.append(Drawn(made, choices))
+            identity = key(made)
+            if len(drawn) < examples and identity not in seen:
+                seen.add(identity)
+                drawn.append(Drawn(made, choices, identity))
         if len(drawn) == examples:
             break
         pending = _choices(rng, plan, batch, examples - len(drawn))

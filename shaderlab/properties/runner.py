@@ -185,10 +185,11 @@ class Tally:
     judged: dict[bytes, Example | None] = field(default_factory=dict)
     cases: int = 0
 
-    def add(self, batch: Batch, result: Example | None) -> None:
-        if key(batch) not in self.judged:
+    def add(self, batch: Batch, result: Example | None, identity: bytes | None = None) -> None:
+        identity = key(batch) if identity is None else identity
+        if identity not in self.judged:
             self.cases += batch.count
-        self.judged[key(batch)] = result
+        self.judged[identity] = result
 
 
 def run_property(evaluator: Evaluator, name: str) -> PropertyResult:
@@ -205,9 +206,10 @@ def run_property(evaluator: Evaluator, name: str) -> PropertyResult:
 
     def fails(batch: Batch) -> bool:
         """One example judged on its own (or looked up: the shrinker retries equal batches)."""
-        known = tally.judged.get(key(batch))
+        identity = key(batch)
+        known = tally.judged.get(identity)
         result = known if known is not None else evaluator.example(prop, plan, batch)
-        tally.add(batch, result)
+        tally.add(batch, result, identity)
         if result.failed:
             last[:] = [(batch, result)]
         return result.failed
@@ -234,7 +236,7 @@ def run_property(evaluator: Evaluator, name: str) -> PropertyResult:
     suspects = bulk.candidates(evaluator, prop, plan, [d.batch for d in drawn])
     for index, example in enumerate(drawn):
         if index not in suspects:
-            tally.add(example.batch, None)
+            tally.add(example.batch, None, example.key)
         elif fails(example.batch):
             from shaderlab.properties import shrink
 
