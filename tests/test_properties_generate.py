@@ -85,3 +85,24 @@ def test_the_shrinker_goes_to_one_case_at_the_edge_of_the_failure() -> None:
 def test_an_example_that_no_longer_fails_is_reported() -> None:
     example = draw_examples(PLAN, BATCH, 2, "spec.yaml:finite", None)[1]
     assert shrink(PLAN, BATCH, "spec.yaml:finite", lambda batch: False, [example.choices]) == "passed"
+
+
+def test_every_stored_example_is_replayed_until_one_fails() -> None:
+    from hypothesis.database import InMemoryExampleDatabase, choices_to_bytes
+
+    from shaderlab.properties.shrink import SECONDARY, database_key
+
+    # Hypothesis replays in shortlex order of the stored bytes: the passing one comes first.
+    passing, failing = sorted(draw_examples(PLAN, BATCH, 3, "spec.yaml:finite", None)[1:],
+                              key=lambda d: (len(choices_to_bytes(d.choices)), choices_to_bytes(d.choices)))
+    database = InMemoryExampleDatabase()
+    for example in (passing, failing):
+        database.save(database_key("spec.yaml:finite") + SECONDARY, choices_to_bytes(example.choices))
+    seen: list[bytes] = []
+
+    def fails(batch: Batch) -> bool:  # only the one example fails; nothing it shrinks to does
+        seen.append(key(batch))
+        return key(batch) == failing.key
+
+    assert shrink(PLAN, BATCH, "spec.yaml:finite", fails, (), database) is None
+    assert {passing.key, failing.key} <= set(seen)

@@ -40,6 +40,9 @@ from shaderlab.properties.profiles import DATABASE_DIR
 PHASES = (Phase.reuse, Phase.shrink)
 SHRINK_SEED = 0  # the shrinker's own random choices: fixed, so a shrink repeats exactly
 SECONDARY = b".secondary"  # Hypothesis' key suffix for failing examples it has not shrunk yet
+# Hypothesis stops replaying once this many examples passed with none failing: more than the
+# starts and a database's few entries, so each of them is tried.
+REPLAYS = 100
 
 
 class _Fails(Exception):
@@ -99,7 +102,7 @@ def shrink(plan: BatchPlan, batch: int, label: str, fails: Callable[[Batch], boo
             raise _Fails
 
     test.__name__ = test.__qualname__ = "property_" + "".join(c if c.isalnum() else "_" for c in label)
-    chosen = settings(database=store, derandomize=False, max_examples=max(len(starts), 1), phases=PHASES,
+    chosen = settings(database=store, derandomize=False, max_examples=max(len(starts), REPLAYS), phases=PHASES,
                       deadline=None, suppress_health_check=list(HealthCheck), verbosity=Verbosity.quiet,
                       report_multiple_bugs=False, print_blob=False)
     # @seed first (it would drop the database), then the settings that keep it.
