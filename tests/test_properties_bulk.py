@@ -70,3 +70,14 @@ def test_the_suspects_are_the_examples_that_fail_alone(gl_context: moderngl.Cont
     suspects = bulk.candidates(evaluator, prop, plan, batches)
     alone = {i for i, b in enumerate(batches) if evaluator.example(prop, plan, b).comparison.failed.any()}
     assert suspects == alone and 0 < len(alone) < len(batches)
+
+
+
+def test_examples_are_judged_together_only_with_the_same_largest_exponent() -> None:
+    evaluator = _evaluator(SPECS / "phong_fragment.yaml", "reference")
+    counts = np.array([2, 3, 1, 2])
+    exponents = np.array([8.0, 100.0, 8.0, 8.0, 8.0, 100.0, 8.0, 5.0])  # largest per example: 100, 8, 100, 8
+    groups = bulk._tolerance_groups(evaluator, {"material.shininess": exponents}, counts)
+    assert sorted(groups) == [[0, 2], [1, 3]]
+    assert bulk._tolerance_groups(evaluator, {"material.shininess": np.array([[8.0]])}, counts) == [[0, 1, 2, 3]]
+    assert bulk._tolerance_groups(evaluator, {}, counts) == [[0, 1, 2, 3]]

@@ -93,10 +93,25 @@ def _runs_one_by_one(evaluator: object, prop: Property, plan: BatchPlan, batches
              for name in per_batch[0][k]} for k in range(len(per_batch[0]))]
 
 
+def _tolerance_groups(evaluator: object, values: Values, counts: np.ndarray) -> list[list[int]]:
+    """The examples by the largest specular exponent among their cases: the comparison's
+    tolerance follows the largest in its table, so examples are judged together only with
+    others that give them their own tolerance."""
+    shininess = evaluator.shininess(values)  # type: ignore[attr-defined]
+    if shininess is None or shininess.size != int(counts.sum()) or np.all(shininess == shininess[0]):
+        return [list(range(len(counts)))]
+    largest = np.maximum.reduceat(shininess, np.concatenate([[0], np.cumsum(counts)[:-1]]))
+    return [list(np.flatnonzero(largest == value)) for value in np.unique(largest)]
+
+
 def _judge_group(evaluator: object, prop: Property, plan: BatchPlan, batches: list[Batch],
                  indices: list[int]) -> set[int]:
     counts = np.array([b.count for b in batches])
     runs = runs_of(evaluator, prop, plan, batches)
+    tolerances = _tolerance_groups(evaluator, runs[0], counts)
+    if len(tolerances) > 1:
+        return set().union(*(_judge_group(evaluator, prop, plan, [batches[i] for i in group],
+                                          [indices[i] for i in group]) for group in tolerances))
     comparison, _ = evaluator.judge(prop, runs, int(counts.sum()), ())  # type: ignore[attr-defined]
     if comparison.missing:
         return set(indices)

@@ -134,7 +134,7 @@ class Evaluator:
         if prop.expected is None:
             expected = expectations(self.spec, self.spec.model, table, explicit=False)
         else:
-            expected = Expectations(prop.expected(self.context, runs, outputs), {}, self._shininess(runs[0]), ())
+            expected = Expectations(prop.expected(self.context, runs, outputs), {}, self.shininess(runs[0]), ())
         comparison = compare_outputs(self.spec, table, expected, outputs[0], self.declared_outputs, shown, self.base)
         return comparison, outputs
 
@@ -155,7 +155,7 @@ class Evaluator:
         return [{name: array[k * count:(k + 1) * count] for name, array in outcome.outputs.items()}
                 for k in range(len(runs))]
 
-    def _shininess(self, values: Mapping[str, np.ndarray]) -> np.ndarray | None:
+    def shininess(self, values: Mapping[str, np.ndarray]) -> np.ndarray | None:
         """The specular exponent sets the float32 tolerance (pow's error grows with it)."""
         name = self.context.member(self.context.names.get("material", "material"), "shininess")
         if name not in values:
