@@ -4,13 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from shaderlab.properties.batches import (
-    Batch,
-    BatchPlan,
-    batch_of,
-    simplest,
-    with_one_row,
-)
+from shaderlab.properties.batches import Batch, BatchPlan
+from shaderlab.properties.choices import batch_of, simplest, with_one_row
 from shaderlab.properties.generate import draw_examples, key
 from shaderlab.properties.shrink import shrink
 

@@ -3,7 +3,7 @@
 Hypothesis spends ~1-2 ms of its own per example (its engine, the choice tree, the strategy's
 draws), more than a GPU call spends on the example's cases, and importing it costs ~0.2-0.4 s.
 A property's examples are all judged together anyway (shaderlab.properties.bulk), so they are
-drawn here as choice sequences of the batch strategy (shaderlab.properties.batches.Choices),
+drawn here as choice sequences of the batch strategy (shaderlab.properties.choices),
 uniformly, with NumPy: example 0 is the simplest (all choices zero, as Hypothesis starts too), and
 an example whose batch repeats one already drawn is drawn again. Only when some example fails is
 Hypothesis loaded, to shrink that example's choices (shaderlab.properties.shrink).
@@ -18,10 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shaderlab.properties.batches import (
+from shaderlab.properties.batches import Batch, BatchPlan
+from shaderlab.properties.choices import (
     SEED_LIMIT,
-    Batch,
-    BatchPlan,
     Choices,
     batches_of,
     simplest,

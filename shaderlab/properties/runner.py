@@ -30,11 +30,9 @@ from shaderlab.properties import bulk
 from shaderlab.properties.batches import (
     Batch,
     BatchPlan,
-    Choices,
     Expander,
     case_table,
     plan_batches,
-    with_one_row,
 )
 from shaderlab.properties.checks import (
     PROPERTIES,
@@ -43,6 +41,7 @@ from shaderlab.properties.checks import (
     check_needs,
     make_context,
 )
+from shaderlab.properties.choices import Choices, with_one_row
 from shaderlab.properties.generate import Drawn, draw_examples, key
 from shaderlab.properties.profiles import RunSettings, draw_seed, stores_failures
 from shaderlab.properties.yaml_case import case_yaml

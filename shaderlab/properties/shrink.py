@@ -2,7 +2,7 @@
 
 Loaded only when a property has something to shrink or replay: a failing example from the bulk
 judgement, or failures a ``shaderlab-dev`` run stored in ``.hypothesis/``. The example's choices
-(shaderlab.properties.batches.Choices) go into an example database under the property's key, as
+(shaderlab.properties.choices) go into an example database under the property's key, as
 Hypothesis' secondary corpus (examples that failed but are not minimal yet); a Hypothesis run with
 only its reuse and shrink phases then replays them, keeps the first that fails and shrinks it,
 one GPU call per step. With ``shaderlab-dev`` that database is the one in ``.hypothesis/``, so the
@@ -26,14 +26,8 @@ from hypothesis.database import (
 )
 from hypothesis.errors import HypothesisException
 
-from shaderlab.properties.batches import (
-    SEED_LIMIT,
-    Batch,
-    BatchPlan,
-    Choices,
-    batch_of,
-    size_count,
-)
+from shaderlab.properties.batches import Batch, BatchPlan
+from shaderlab.properties.choices import SEED_LIMIT, Choices, batch_of, size_count
 from shaderlab.properties.profiles import DATABASE_DIR
 
 # No generate phase: the examples were drawn and judged already (shaderlab.properties.generate).
