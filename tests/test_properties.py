@@ -137,10 +137,12 @@ def test_model_free_properties_check_a_custom_shader_against_its_own_gate(gl_con
 def test_derandomized_runs_repeat_exactly(gl_context: moderngl.Context, tmp_path: Path,
                                           monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.delenv("CI", raising=False)  # outside CI the default is shaderlab's own profile
+    monkeypatch.chdir(tmp_path)
     spec = _spec_copy(tmp_path, PHONG, ["normal_length"])
     first, second = (_property(_check(spec, WRONG / "phong_no_normalize.frag"), "normal_length") for _ in range(2))
     assert first.seed is None and first.profile == "shaderlab-ci"
     assert first == second
+    assert not (tmp_path / ".hypothesis").exists()  # the shrinker's database was in memory
 
 
 def test_a_seed_replays_a_random_run(gl_context: moderngl.Context, tmp_path: Path,
