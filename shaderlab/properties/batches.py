@@ -1,45 +1,28 @@
-"""Batches of cases for Hypothesis: cheap to draw, and shrinkable to one small, readable case.
+"""Batches of cases: cheap to draw, and shrinkable by Hypothesis to one small, readable case.
 
 Drawing a batch value by value costs Hypothesis microseconds per number, more than the GPU spends
-on the case, and even one byte string per batch costs ~1 us per byte. So an example draws a few
+on the case, and even one byte string per batch costs ~1 us per byte. So an example is a few
 compact choices and NumPy expands them into unit parameters u in [0, 1] per case, which the spec's
 input domains map to values (inverse-CDF style, so u = 0 is each domain's simplest point: the
-hemisphere's axis, the box's minimum, a point straight ahead at the nearest distance):
-
-- ``example``: bytes for parameters shared by the whole batch (a rigid motion, a light color);
-  all zero is the simplest (no motion);
-- ``size``: how many cases, 1 to ``batch``; generation picks the full batch most of the time (a
-  sampled_from list whose low indices are the small sizes, so shrinking still walks down to 1);
-- ``skip``: where in the drawn rows the batch starts (wrapping), so the shrinker can keep just the
-  failing row: it lowers ``size`` and raises ``skip`` in one step (Hypothesis' pair redistribution);
-- ``seed``: the rows, ``numpy.random.default_rng(seed).random((batch, width))``;
-- ``scales``: one byte per parameter column, multiplying it (byte b >= SCALE_LEVELS: 1, else
-  b / SCALE_LEVELS): mostly 1 while generating, and the shrinker lowers each as far as the failure
-  allows, down to 0 for a parameter that does not matter, which is what makes the one case left
-  simple to read.
+hemisphere's axis, the box's minimum, a point straight ahead at the nearest distance).
+shaderlab.properties.choices says which choices make an example.
 
 Every value is rounded to DECIMALS places after mapping, so the case printed as YAML reproduces
 the same float64 inputs (and float32 GPU inputs) when pasted under ``cases:``.
 """
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
-from hypothesis import strategies as st
 
 from shaderlab.errors import SpecError
 from shaderlab.spec.cases import CaseTable, evaluate_values
 from shaderlab.spec.model import Spec, Value
 
 DECIMALS = 6  # printed exactly by repr(); float32 keeps ~7 significant digits anyway
-FULL_BATCH_WEIGHT = 9  # the full batch is drawn ~9 times in 10
-SCALE_LEVELS = 64  # scale bytes below this are fractions; a column keeps its whole range 3 times in 4
-UNIT_SCALE = 65535.0  # an example parameter is one big-endian uint16
-SEED_LIMIT = (1 << 32) - 1
 
 Lookup = Callable[[str], np.ndarray]
 
@@ -210,33 +193,6 @@ class Batch:
         return int(self.cases.shape[0])
 
 
-def _units(raw: bytes, width: int) -> np.ndarray:
-    return np.frombuffer(raw, dtype=">u2").astype(np.float64).reshape(-1, width) / UNIT_SCALE
-
-
-def batch_strategy(plan: BatchPlan, batch: int) -> st.SearchStrategy[Batch]:
-    width = plan.case_width
-    sizes = st.sampled_from(list(range(1, batch + 1)) + [batch] * (FULL_BATCH_WEIGHT * batch))
-    scales = st.binary(min_size=width, max_size=width)
-    skips = st.integers(0, batch - 1)
-    seeds = st.integers(0, SEED_LIMIT)
-    example_bytes = st.binary(min_size=2 * plan.example_extra, max_size=2 * plan.example_extra)
-
-    @st.composite
-    def draw(draw: Any) -> Batch:
-        example = _units(draw(example_bytes), 1).reshape(-1) if plan.example_extra else np.zeros(0)
-        size = draw(sizes)
-        skip = draw(skips)
-        rows = np.random.default_rng(draw(seeds)).random((batch, width))
-        if width:
-            levels = np.frombuffer(draw(scales), dtype=np.uint8)
-            rows *= np.minimum(levels / SCALE_LEVELS, 1.0)
-        chosen = (skip + np.arange(size)) % batch
-        return Batch(rows[chosen], example)
-
-    return draw()
-
-
 # -- expanding a batch into values ------------------------------------------------------------
 
 def definitions(spec: Spec, plan: BatchPlan, batch: Batch) -> dict[str, Value]:
@@ -260,9 +216,15 @@ class Expander:
         self._fixed: dict[frozenset[str], dict[str, np.ndarray]] = {}
         self._moving: dict[frozenset[str], set[str]] = {}
         self._read: dict[frozenset[str], tuple[str, ...]] = {}
+        self._reached: dict[frozenset[str], set[str]] = {}
 
-    def values(self, batch: Batch, overrides: Mapping[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+    def values(self, batch: Batch, overrides: Mapping[str, np.ndarray] | None = None,
+               base: Mapping[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+        """Every value of the batch's cases. ``base``, the same batch's values without overrides,
+        saves evaluating again what the overrides do not reach."""
         overrides = overrides or {}
+        if base is not None and overrides:
+            return self._overridden(batch, overrides, base)
         merged = definitions(self.spec, self.plan, batch)
         key = frozenset(overrides)
         if key not in self._moving:
@@ -278,6 +240,25 @@ class Expander:
             needed[name] = Value(name, line, domain=Given(quantize(array)))  # type: ignore[arg-type]
         rng = np.random.default_rng(0)  # nothing is sampled: every domain is Mapped or Given
         return {**fixed, **evaluate_values(self.spec, needed, batch.count, rng)}
+
+    def _overridden(self, batch: Batch, overrides: Mapping[str, np.ndarray],
+                    base: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Only the values that depend on an override are evaluated again; the rest are base's."""
+        key = frozenset(overrides)
+        reached = self._reached.get(key)
+        if reached is None:
+            reached = self._reached[key] = self._dependents(set(key))
+        merged = definitions(self.spec, self.plan, batch)
+        needed = {name: merged[name] for name in reached if name in merged and name not in overrides}
+        values = {**self.spec.uniforms, **self.spec.inputs}
+        for name in {d for name in needed for d in values[name].depends_on if d not in reached}:
+            needed[name] = Value(name, merged[name].line, domain=Given(base[name]))  # type: ignore[arg-type]
+        for name, array in overrides.items():
+            line = merged[name].line if name in merged else 1
+            needed[name] = Value(name, line, domain=Given(quantize(array)))  # type: ignore[arg-type]
+        rng = np.random.default_rng(0)  # nothing is sampled: every domain is Mapped or Given
+        evaluated = evaluate_values(self.spec, needed, batch.count, rng)
+        return {**base, **{name: array for name, array in evaluated.items() if name in reached}}
 
     def _reads(self, key: frozenset[str], moving: set[str]) -> tuple[str, ...]:
         """Fixed values that moving ones depend on."""
@@ -308,14 +289,18 @@ class Expander:
         return self._fixed[key]
 
 
-@functools.lru_cache(maxsize=8)
+_NAMES: list[str] = []  # 'case 1', 'case 2', ...: grown once, sliced for every table
+
+
 def _labels(count: int) -> tuple[tuple[str, ...], tuple[None, ...]]:
-    return tuple(f"case {i + 1}" for i in range(count)), (None,) * count
+    if len(_NAMES) < count:
+        _NAMES.extend(f"case {i + 1}" for i in range(len(_NAMES), count))
+    return tuple(_NAMES[:count]), (None,) * count
 
 
 def case_table(values: Mapping[str, np.ndarray], count: int) -> CaseTable:
-    """Cases named 'case 1', 'case 2', ... (the report finds a failing case's row by its name)."""
-    full = {name: np.ascontiguousarray(np.broadcast_to(a, (count, *a.shape[1:])), dtype=np.float64)
-            for name, a in values.items()}
+    """Cases named 'case 1', 'case 2', ... (the report finds a failing case's row by its name).
+    A value with one row stays one row, broadcast (as a spec's constants are in its own table)."""
+    full = {name: np.broadcast_to(np.asarray(a, dtype=np.float64), (count, *np.shape(a)[1:])) for name, a in values.items()}
     names, lines = _labels(count)
     return CaseTable(count, names, lines, full)
