@@ -41,16 +41,21 @@ def read_tsv(path: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(handle, delimiter="\t"))
 
 
-def write_program(out: Path, repo_dir: Path, stages: list[tuple[str, str]]) -> dict[Path, list[Part]]:
-    """Each stage's files concatenated (parts first, in order) into out/p.<ext>."""
-    per_stage: dict[str, list[str]] = defaultdict(list)
-    for stage, path in stages:
-        per_stage[stage.removesuffix("-part")].append(path)
-    written: dict[Path, list[Part]] = {}
-    out.mkdir(parents=True, exist_ok=True)
-    for stage, paths in per_stage.items():
-        if stage not in EXTENSIONS:
-            continue
+class Materialiser:
+    """Writes each stage text once under ``work`` (``N.vert``, ``N.frag``, ...: a stage's parts
+    concatenated, parts first) and declares the programs in ``work/pyproject.toml``, so a file in
+    several programs is one file in several programs, as lint sees it in a project."""
+
+    def __init__(self, work: Path) -> None:
+        self.work = work
+        self.written: dict[Path, tuple[str, list[Part]]] = {}
+        self.by_key: dict[tuple[str, str, tuple[str, ...]], Path] = {}
+        self.programs: list[list[Path]] = []
+
+    def stage_file(self, repo: str, repo_dir: Path, stage: str, paths: list[str]) -> Path:
+        key = (repo, stage, tuple(paths))
+        if key in self.by_key:
+            return self.by_key[key]
         text, parts, line = "", [], 1
         for path in paths:
             part = (repo_dir / path).read_text(encoding="utf-8", errors="replace")
@@ -58,32 +63,45 @@ def write_program(out: Path, repo_dir: Path, stages: list[tuple[str, str]]) -> d
             parts.append((path, line, part.count("\n")))
             line += part.count("\n")
             text += part
-        target = out / f"p.{EXTENSIONS[stage]}"
+        target = self.work / f"{len(self.by_key):05d}.{EXTENSIONS[stage]}"
         target.write_text(text, encoding="utf-8")
-        written[target] = parts
-    return written
+        self.by_key[key] = target
+        self.written[target] = (repo, parts)
+        return target
+
+    def program(self, repo: str, repo_dir: Path, stages: list[tuple[str, str]]) -> list[Path]:
+        per_stage: dict[str, list[str]] = defaultdict(list)
+        for stage, path in stages:
+            per_stage[stage.removesuffix("-part")].append(path)
+        files = [self.stage_file(repo, repo_dir, stage, paths)
+                 for stage, paths in per_stage.items() if stage in EXTENSIONS]
+        self.programs.append([f for f in files if f.suffix != ".comp"])  # links with nothing
+        return files
+
+    def declare(self) -> None:
+        lines = ["[tool.shaderlab.programs]"]
+        lines += [f"p{index:04d} = [" + ", ".join(f'"{f.name}"' for f in files) + "]"
+                  for index, files in enumerate(self.programs) if files]
+        (self.work / "pyproject.toml").write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
 def materialise(repos: Path, programs: Path, manifest: Path | None,
                 work: Path) -> dict[Path, tuple[str, list[Part]]]:
     """Every program (and every file in none) written under ``work``: written path -> (repo, parts)."""
-    written: dict[Path, tuple[str, list[Part]]] = {}
+    out = Materialiser(work)
     used: dict[str, set[str]] = defaultdict(set)
-    rows = read_tsv(programs)
-    for index, row in enumerate(rows):
+    for row in read_tsv(programs):
         stages = [tuple(word.split("=", 1)) for word in row["stages"].split()]
         repo_dir = repos / row["repo"].replace("/", "__")
-        for path, parts in write_program(work / f"{index:04d}", repo_dir, stages).items():  # type: ignore[arg-type]
-            written[path] = (row["repo"], parts)
-            used[row["repo"]].update(part[0] for part in parts)
-    for index, row in enumerate(read_tsv(manifest) if manifest else [], start=len(rows)):
+        out.program(row["repo"], repo_dir, stages)  # type: ignore[arg-type]
+        used[row["repo"]].update(path for _, path in stages)
+    for row in read_tsv(manifest) if manifest else []:
         stage = row["stage_guess"].split("(")[0]
         if row["path"] in used[row["repo"]] or stage not in EXTENSIONS:
             continue
-        repo_dir = repos / row["repo"].replace("/", "__")
-        for path, parts in write_program(work / f"{index:04d}", repo_dir, [(stage, row["path"])]).items():
-            written[path] = (row["repo"], parts)
-    return written
+        out.stage_file(row["repo"], repos / row["repo"].replace("/", "__"), stage, [row["path"]])
+    out.declare()
+    return out.written
 
 
 def original(written: dict[Path, tuple[str, list[Part]]], path: str, line: int) -> tuple[str, str, int]:

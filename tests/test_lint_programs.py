@@ -198,16 +198,11 @@ def test_the_last_stage_before_the_fragment_stage_must_write_gl_position(
            "nothing is rasterized where it should be" in out.splitlines()
 
 
-def test_a_lone_vertex_shader_without_gl_position_is_a_warning(
+def test_a_lone_vertex_shader_without_gl_position_is_not_judged(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # Linked with nothing, it may feed tessellation, a geometry stage or transform feedback.
     write(tmp_path, {"alone.vert": VERTEX_TO_TESS})
-    code, out, _ = lint(capsys, "alone.vert")
-    assert code == 0
-    assert out.splitlines()[-2:] == [
-        "alone.vert:6:6: SL304 the vertex shader never writes gl_Position: nothing is rasterized "
-        "where it should be, if it feeds the fragment stage (it is in no program)",
-        "0 errors, 1 warning in 1 file (1 file checked)",
-    ]
+    assert lint(capsys, "alone.vert") == (0, "1 file checked, no problems\n", "")
 
 
 def test_a_geometry_stage_takes_arrays_and_feeds_the_fragment_stage(

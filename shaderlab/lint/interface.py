@@ -9,7 +9,7 @@ compared, except for ``patch`` variables.
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.scan import Declaration
@@ -33,6 +33,17 @@ def _feeding_output(wanted: Declaration, outputs: Sequence[Declaration]) -> Decl
         if by_location is not None and by_location.location is not None:
             return by_location
     return next((o for o in outputs if not o.is_block and o.name == wanted.name), None)
+
+
+def loose_feeding(wanted: Declaration, outputs: Iterable[Declaration]) -> Declaration | None:
+    """The output outside any block that feeds ``wanted``: by location when both give one, else
+    by name."""
+    outputs = [o for o in outputs if not o.is_block]
+    if wanted.location is not None:
+        found = next((o for o in outputs if o.location == wanted.location), None)
+        if found is not None:
+            return found
+    return next((o for o in outputs if o.name == wanted.name), None)
 
 
 def _block_signature(block: Declaration) -> tuple[tuple[str, str], ...]:

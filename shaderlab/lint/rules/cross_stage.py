@@ -11,22 +11,13 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from shaderlab.diagnostics import Diagnostic, Severity
-from shaderlab.glsl.scan import Declaration
 from shaderlab.glsl.stages import STAGE_LABEL, Stage
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import PRE_RASTER, ShaderFile
-from shaderlab.lint.interface import stage_interface
+from shaderlab.lint.interface import loose_feeding, stage_interface
+from shaderlab.lint.rules import capture
 from shaderlab.lint.rules.base import AstRule
-from shaderlab.lint.rules.dead_interface import written
-
-
-def _feeding(wanted: Declaration, outputs: Iterable[Declaration]) -> Declaration | None:
-    outputs = [o for o in outputs if not o.is_block]
-    if wanted.location is not None:
-        found = next((o for o in outputs if o.location == wanted.location), None)
-        if found is not None:
-            return found
-    return next((o for o in outputs if o.name == wanted.name), None)
+from shaderlab.lint.rules.writes import written
 
 
 class InterpolationMismatch(AstRule):
@@ -52,7 +43,7 @@ class InterpolationMismatch(AstRule):
     def _against(self, context: FileContext, producer: ShaderFile) -> Iterable[Diagnostic]:
         outputs = stage_interface(producer.declarations, producer.stage, "out")
         for wanted in stage_interface(context.file.declarations, Stage.FRAGMENT, "in"):
-            source = None if wanted.is_block else _feeding(wanted, outputs)
+            source = None if wanted.is_block else loose_feeding(wanted, outputs)
             if source is None:
                 continue
             ours, theirs = wanted.interpolation or "smooth", source.interpolation or "smooth"
@@ -70,8 +61,12 @@ class UnreadOutput(AstRule):
     severity = Severity.WARNING
     summary = ("a vertex (or tessellation, geometry) output that is written but that no input of "
                "the next stage receives, in any program the shader is in")
-    assumes = ("the programs lint knows are the whole story (no transform feedback capturing the "
-               "output, no other program reading it)")
+    assumes = ("the programs lint knows are the whole story (no other program reading the "
+               "output); transform feedback captures what the shader marks: outputs with an "
+               "xfb_buffer/xfb_offset layout, outputs written on a path through main() that "
+               "never writes gl_Position where another path does (an update pass run with "
+               "GL_RASTERIZER_DISCARD), and every output of a stage without gl_Position whose "
+               "fragment stage takes no input. A program without a fragment stage is not judged")
     example_stage = Stage.VERTEX
     bad_example = ("#version 330 core\nin vec3 p;\nout vec3 color;\nout vec3 extra;\n"
                    "void main() {\n    color = p;\n    extra = p;\n    gl_Position = vec4(p, 1.0);\n}\n")
@@ -91,10 +86,12 @@ class UnreadOutput(AstRule):
                   for wanted in stage_interface(reader.declarations, reader.stage, "in")
                   if not wanted.is_block]
         assigned = set().union(*(written(ast, f) for f in ast.functions.values()))
+        fragments = [reader for reader in readers if reader.stage is Stage.FRAGMENT]
+        captured = capture.captured(ast, context.file.declarations, fragments, context.asts)
         for output in stage_interface(context.file.declarations, stage, "out"):
-            if output.is_block or output.name not in assigned:
+            if output.is_block or output.name not in assigned or output.name in captured:
                 continue
-            if any(_feeding(wanted, [output]) is output for wanted in inputs):
+            if any(loose_feeding(wanted, [output]) is output for wanted in inputs):
                 continue
             yield Diagnostic(str(context.file.path), output.line, output.column, self.code,
                              self.severity, f"{STAGE_LABEL[stage]} output '{output.name}' is "

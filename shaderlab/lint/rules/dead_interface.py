@@ -7,66 +7,16 @@ function main never calls still counts): the rules flag what no code mentions at
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
-from typing import NamedTuple
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.ast import Node, ShaderAST
 from shaderlab.glsl.stages import STAGE_LABEL, Stage
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import PRE_RASTER
+from shaderlab.lint.interface import stage_interface
 from shaderlab.lint.rules.base import AstRule, declaration_line
-
-
-def used_names(ast: ShaderAST) -> set[str]:
-    """Every symbol and block member the code mentions (``gl_Position: direct index ...``)."""
-    cached = ast.cache.get("used")
-    if cached is not None:
-        return cached  # type: ignore[return-value]
-    names: set[str] = set()
-    for root in (*ast.functions.values(), *ast.globals_init):
-        names |= _summary(ast, root).names
-    ast.cache["used"] = names
-    return names
-
-
-class _Summary(NamedTuple):
-    """What one walk of a subtree finds: the names it mentions (symbols and block members), the
-    variables it assigns (their roots: ``color`` for ``color.a = 1.0``), the functions it calls."""
-
-    names: frozenset[str]
-    assigned: frozenset[str]
-    calls: frozenset[str]
-
-
-def _summary(ast: ShaderAST, root: Node) -> _Summary:
-    """The subtree's _Summary, one walk for every rule that asks (cached by node)."""
-    key = ("summary", id(root))
-    cached = ast.cache.get(key)
-    if cached is not None:
-        return cached  # type: ignore[return-value]
-    names: set[str] = set()
-    assigned: set[str] = set()
-    calls: set[str] = set()
-    stack = [root]
-    while stack:
-        node = stack.pop()
-        children = node.children
-        stack.extend(children)
-        if node.name is not None:
-            names.add(node.name)
-            continue
-        op = node.op
-        if op == "direct index for structure":
-            if node.argument:
-                names.add(node.argument)
-        elif op == "Function Call":
-            calls.add(node.argument)
-        elif children and _assigns(op):
-            target = assigned_root(children[0])
-            if target:
-                assigned.add(target)
-    summary = ast.cache[key] = _Summary(frozenset(names), frozenset(assigned), frozenset(calls))
-    return summary
+from shaderlab.lint.rules.capture import placeholder, xfb_captured
+from shaderlab.lint.rules.writes import used_names, written
 
 
 def declared(ast: ShaderAST, storage: str) -> Iterator[Node]:
@@ -166,15 +116,21 @@ class UnusedOutput(_Unused):
 class MissingPosition(AstRule):
     code = "SL304"
     name = "missing-gl-position"
-    severity = Severity.WARNING
+    severity = Severity.ERROR
     summary = ("the last stage before the fragment stage (vertex, tessellation evaluation or "
-               "geometry) never writes gl_Position; an error where a program shows it is that stage")
-    assumes = ("a vertex shader linked with nothing feeds rasterization (a warning: it may feed "
-               "tessellation, a geometry stage or transform feedback only)")
+               "geometry) never writes gl_Position, in a program that shows it is that stage")
+    assumes = ("only a program with a fragment stage rasterizes: a shader linked with nothing, "
+               "a vertex shader feeding tessellation or a geometry stage, and a program of "
+               "vertex stages alone are not judged. A shader whose outputs transform feedback "
+               "captures is not judged either: outputs with an xfb_ layout, or outputs beside "
+               "a placeholder fragment stage that takes no input and no gl_FragCoord (GL ES "
+               "needs one to link a transform feedback program)")
     example_stage = Stage.VERTEX
     bad_example = "#version 330 core\nin vec3 p;\nout vec3 q;\nvoid main() {\n    q = p;\n}\n"
     good_example = ("#version 330 core\nin vec3 p;\nout vec3 q;\nvoid main() {\n    q = p;\n"
                     "    gl_Position = vec4(p, 1.0);\n}\n")
+    partner = ("#version 330 core\nin vec3 q;\nout vec4 c;\n"
+               "void main() {\n    c = vec4(q, 1.0);\n}\n")
 
     def find(self, context: FileContext) -> Iterable[Diagnostic]:
         ast = context.ast
@@ -182,72 +138,17 @@ class MissingPosition(AstRule):
         stage = context.file.stage
         if stage not in PRE_RASTER or ast.main is None or "gl_Position" in written(ast, ast.main):
             return
-        following = context.next_stages()
-        fragment = next((f for f in following if f is not None and f.stage is Stage.FRAGMENT), None)
-        if fragment is not None:
-            found = self.diagnostic(context, ast.main.line, f"the {STAGE_LABEL[stage]} shader "
-                                    "never writes gl_Position: nothing is rasterized where it "
-                                    "should be", "main")
-            yield found._replace(severity=Severity.ERROR)
-        elif stage is Stage.VERTEX and not following:
-            yield self.diagnostic(context, ast.main.line, "the vertex shader never writes "
-                                  "gl_Position: nothing is rasterized where it should be, if it "
-                                  "feeds the fragment stage (it is in no program)", "main")
-
-
-_ASSIGNING = ("move second child to first child", "second child into first child")
-
-
-def assigned_root(target: Node) -> str | None:
-    node = target
-    while node.name is None and node.children:
-        if node.op == "direct index for structure" and node.children[0].name and \
-                node.children[0].name.startswith("anon@"):
-            return node.argument  # a member of gl_PerVertex (gl_Position) or an unnamed block
-        node = node.children[0]
-    return node.name
-
-
-def written(ast: ShaderAST, root: Node) -> set[str]:
-    """Globals a subtree (a function, a statement) assigns anywhere, callees included (static,
-    not per path). Each function's own writes are found once, however often it is called."""
-    return _written(ast, root, frozenset())[0]
-
-
-def _written(ast: ShaderAST, root: Node, calling: frozenset[str]) -> tuple[set[str], bool]:
-    """(the writes, whether complete): a call back into ``calling`` is cut (GLSL forbids
-    recursion, but a rule must still end), and a result below a cut is not cached."""
-    key = ("written", id(root))
-    cached = ast.cache.get(key)
-    if cached is not None:
-        return cached, True  # type: ignore[return-value]
-    summary = _summary(ast, root)
-    names = set(summary.assigned)
-    complete = True
-    for callee in summary.calls:
-        function = ast.functions.get(callee)
-        if function is None:
-            continue
-        if callee in calling:
-            complete = False
-            continue
-        found, whole = _written(ast, function, calling | {callee})
-        names |= found
-        complete = complete and whole
-    if complete:
-        ast.cache[key] = names
-    return names, complete
-
-
-_IS_ASSIGNING: dict[str, bool] = {}
-
-
-def _assigns(op: str) -> bool:
-    """``move second child to first child``, ``add second child into first child``, ..."""
-    known = _IS_ASSIGNING.get(op)
-    if known is None:
-        known = _IS_ASSIGNING[op] = op.endswith(_ASSIGNING)
-    return known
+        fragments = list({id(f): f for f in context.next_stages()
+                          if f is not None and f.stage is Stage.FRAGMENT}.values())
+        if not fragments or xfb_captured(context.file.declarations):
+            return
+        main_writes = written(ast, ast.main)
+        outputs = [o for o in stage_interface(context.file.declarations, stage, "out")
+                   if o.name in main_writes]
+        if outputs and all(placeholder(f, context.asts.get(f.path)) for f in fragments):
+            return  # the outputs go to transform feedback; the fragment stage is a placeholder
+        yield self.diagnostic(context, ast.main.line, f"the {STAGE_LABEL[stage]} shader never "
+                              "writes gl_Position: nothing is rasterized where it should be", "main")
 
 
 class Paths:
