@@ -9,7 +9,9 @@ way ``shaderlab lint --stage STAGE FILE`` would, once plain and once with ``--dr
 exit status (0 = pass, anything else = fail) is compared with ``expected``. For reference the
 same files are judged by each compiler alone: bare ``glslangValidator -S STAGE FILE`` (fail on a
 non-zero exit) and this machine's GL driver (fail on an error in its compile log or a crash),
-and by the policy lint does not follow: failing whenever either compiler rejects (on SL801 too).
+and by the policies lint does not follow, read from the same --driver findings: glslang decides
+and the driver only warns; failing whenever either compiler rejects, for any reason; and a
+limit yields to the other compiler's acceptance but two limits fail.
 Printed: agreement with the expectation per verdict source, and the confusion counts.
 """
 from __future__ import annotations
@@ -26,14 +28,18 @@ from typing import NamedTuple
 
 from shaderlab.commands.lint import exit_code
 from shaderlab.compile import find_compiler
+from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ShaderlabError
 from shaderlab.glsl.stages import GLSLANG_STAGE, Stage, parse_stage_name
 from shaderlab.lint.api import lint_paths
 from shaderlab.lint.files import ShaderFile
 from shaderlab.lint.rules.driver import driver_messages
 
-SOURCES = ("glslang alone", "driver alone", "lint", "lint --driver",
-           "lint --driver, failing on SL801 too")
+SOURCES = ("glslang alone", "driver alone", "lint", "lint --driver (a limit yields to the other compiler)",
+           "lint --driver, glslang decides and the driver warns",
+           "lint --driver, failing when either rejects (limits too)",
+           "lint --driver, a limit yields, but both compilers' limits fail")
+LIMIT_SUFFIX = "(glslang's own limit: with --driver the GL driver's verdict decides)"
 
 
 class Test(NamedTuple):
@@ -67,10 +73,10 @@ def driver_verdicts(tests: list[Test]) -> list[str]:
             for f in files]
 
 
-def lint_verdicts(tests: list[Test], driver: bool) -> tuple[list[str], list[str]]:
-    """The exit status's verdict, and (with the driver) the verdict of the rejected policy that
-    fails on a driver rejection (SL801) too."""
-    verdicts, union = [], []
+def lint_verdicts(tests: list[Test], driver: bool) -> list[list[str]]:
+    """The exit status's verdict; with the driver also those of the policies lint does not
+    follow, read from the same findings (SOURCES[3:])."""
+    verdicts: list[list[str]] = []
     with tempfile.TemporaryDirectory() as work:
         for index, test in enumerate(tests):
             folder = Path(work) / str(index)
@@ -80,13 +86,23 @@ def lint_verdicts(tests: list[Test], driver: bool) -> tuple[list[str], list[str]
             try:
                 result = lint_paths([str(copy)], stage=test.stage, driver=driver)
             except ShaderlabError:  # the command prints it and exits 2 (e.g. glslang crashed)
-                verdicts.append("fail")
-                union.append("fail")
+                verdicts.append(["fail"] * 4)
                 continue
-            verdicts.append("pass" if exit_code(result, strict=False) == 0 else "fail")
-            rejected = any(d.code == "SL801" for d in result.diagnostics)
-            union.append("fail" if rejected else verdicts[-1])
-    return verdicts, union
+            verdicts.append(policies(result.diagnostics, exit_code(result, strict=False) != 0))
+    return verdicts
+
+
+def policies(found: list[Diagnostic], failed: bool) -> list[str]:
+    """[this policy, glslang decides, either rejects, both limits fail] for one file."""
+    own = any(d.severity is Severity.ERROR and d.code.startswith("SL") and not d.code.startswith("SL8")
+              for d in found)
+    glslang_limit = any(d.code.startswith("GL") and d.message.endswith(LIMIT_SUFFIX) for d in found)
+    glslang = glslang_limit or any(d.code.startswith("GL") and d.severity is Severity.ERROR for d in found)
+    driver = [d for d in found if d.code == "SL801"]
+    driver_limit = bool(driver) and all(d.severity is Severity.WARNING for d in driver)
+    return ["fail" if v else "pass" for v in (
+        failed, own or glslang, own or glslang or bool(driver),
+        failed or (glslang_limit and driver_limit))]
 
 
 def report(tests: list[Test], verdicts: dict[str, list[str]], show: bool) -> list[str]:
@@ -116,9 +132,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"bench_conformance: {args.manifest}: no such file", file=sys.stderr)
         return 2
     tests = read_manifest(args.manifest)
-    plain, _ = lint_verdicts(tests, driver=False)
-    driven, union = lint_verdicts(tests, driver=True)
-    verdicts = dict(zip(SOURCES, (glslang_verdicts(tests), driver_verdicts(tests), plain, driven, union)))
+    plain = [row[0] for row in lint_verdicts(tests, driver=False)]
+    driven = list(zip(*lint_verdicts(tests, driver=True)))
+    verdicts = dict(zip(SOURCES, (glslang_verdicts(tests), driver_verdicts(tests), plain,
+                                  *(list(column) for column in driven))))
     print(f"{len(tests)} tests: {sum(t.expected == 'fail' for t in tests)} expected to fail, "
           f"{sum(t.expected == 'pass' for t in tests)} to pass")
     print("\n".join(report(tests, verdicts, args.show)))

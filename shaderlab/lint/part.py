@@ -14,6 +14,7 @@ from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.lint.codes import ANALYSIS_CODES, ANALYSIS_LIMIT
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import ShaderFile
+from shaderlab.lint.limits import yield_glslang_limits
 
 if TYPE_CHECKING:
     from shaderlab.glsl.scan import Declaration
@@ -42,6 +43,9 @@ def lint_part(
     files = list({id(f): f for f in [*singles, *(f for p in programs for f in p)]}.values())
     extras = _Extras(compiler, files if needs_ast else [], compiled, options, configs or {}, driver,
                      singles, programs)
+    if extras.driver is not None:  # --driver: a rejection for glslang's own limit decides nothing
+        glslang = [d for path, found in _by_path(glslang).items()
+                   for d in yield_glslang_limits(found, extras.driver.get(path))]
     found: list[Diagnostic] = []
     for context in _contexts(singles, programs, compiled, extras):
         too_deep: list[str] = []
@@ -54,6 +58,13 @@ def lint_part(
         if too_deep:
             found.append(_too_deep(context, too_deep))
     return glslang, found
+
+
+def _by_path(diagnostics: Sequence[Diagnostic]) -> dict[str, list[Diagnostic]]:
+    found: dict[str, list[Diagnostic]] = {}
+    for diagnostic in diagnostics:
+        found.setdefault(diagnostic.path, []).append(diagnostic)
+    return found
 
 
 def _too_deep(context: FileContext, codes: Sequence[str]) -> Diagnostic:

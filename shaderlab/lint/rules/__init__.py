@@ -3,7 +3,7 @@
 =============  ==========================================================
 codes          family
 =============  ==========================================================
-SL101-SL104    cross-stage (SL101/SL102: shaderlab.lint.interface)
+SL101-SL105    cross-stage and interface (SL101/SL102: shaderlab.lint.interface)
 SL201-SL204    portability
 SL301-SL305    dead interface
 SL306          completeness (a stage file without main)

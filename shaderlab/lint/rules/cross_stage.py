@@ -1,5 +1,5 @@
-"""Cross-stage checks beyond SL101/SL102 (SL103, SL104), each stage against the one next to it
-in each program (vertex -> tessellation control -> tessellation evaluation -> geometry ->
+"""Interface checks beyond SL101/SL102: each stage against the one next to it (SL103, SL104) in
+each program (vertex -> tessellation control -> tessellation evaluation -> geometry ->
 fragment, absent stages skipped).
 
 Inputs are matched to outputs as GLSL links them (shaderlab.glsl.scan: blocks by block name, loose
@@ -8,9 +8,11 @@ variables by location when both sides give one, else by name). A file in several
 """
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 
 from shaderlab.diagnostics import Diagnostic, Severity
+from shaderlab.glsl.scan import Declaration
 from shaderlab.glsl.stages import STAGE_LABEL, Stage
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import PRE_RASTER, ShaderFile
@@ -98,10 +100,69 @@ class UnreadOutput(AstRule):
                              f"written but {_no_reader(readers)} receives it")
 
 
+_COMPONENT = re.compile(r"\bcomponent\s*=\s*\d+")
+_BASIC = (("dvec", "double"), ("dmat", "double"), ("double", "double"), ("ivec", "int"),
+          ("int", "int"), ("uvec", "uint"), ("uint", "uint"), ("bvec", "bool"), ("bool", "bool"))
+AUXILIARY = ("centroid", "sample", "patch")
+
+
+def basic_type(type_name: str) -> str:
+    """float for float, vec3, mat4; double, int, uint or bool for theirs; the name otherwise."""
+    if type_name.startswith(("vec", "mat")) or type_name == "float":
+        return "float"
+    return next((basic for prefix, basic in _BASIC if type_name.startswith(prefix)), type_name)
+
+
+class LocationAliasMismatch(AstRule):
+    code = "SL105"
+    name = "location-alias-mismatch"
+    severity = Severity.ERROR
+    summary = ("two inputs (or outputs) of one stage share a location through component "
+               "qualifiers but differ in basic type, interpolation or auxiliary storage")
+    assumes = ("GLSL 4.40 and ARB_enhanced_layouts: variables that share a location must have "
+               "the same basic type (float, double, int, uint) and the same interpolation and "
+               "auxiliary storage (centroid, sample, patch); newer glslang rejects this, 13.1.1 "
+               "and Mesa accept it. Only variables outside blocks with a component qualifier")
+    needs_ast = False
+    bad_example = ("#version 440 core\nlayout(location = 1, component = 0) in float a;\n"
+                   "layout(location = 1, component = 1) flat in int b;\nout vec4 c;\n"
+                   "void main() {\n    c = vec4(a, float(b), 0.0, 1.0);\n}\n")
+    good_example = ("#version 440 core\nlayout(location = 1, component = 0) in float a;\n"
+                    "layout(location = 1, component = 1) in float b;\nout vec4 c;\n"
+                    "void main() {\n    c = vec4(a, b, 0.0, 1.0);\n}\n")
+
+    def find(self, context: FileContext) -> Iterable[Diagnostic]:
+        stage = context.file.stage
+        for direction in ("in", "out"):
+            shared: dict[int, Declaration] = {}
+            for declaration in stage_interface(context.file.declarations, stage, direction):
+                if declaration.is_block or declaration.location is None or \
+                        not any(_COMPONENT.search(word) for word in declaration.qualifiers):
+                    continue
+                first = shared.setdefault(declaration.location, declaration)
+                if first is not declaration and _alias_key(first) != _alias_key(declaration):
+                    yield Diagnostic(str(context.file.path), declaration.line, declaration.column,
+                                     self.code, self.severity,
+                                     f"'{declaration.name}' shares location {declaration.location} "
+                                     f"with '{first.name}' (line {first.line}) but not its "
+                                     f"{_difference(first, declaration)}: aliases must have the same "
+                                     "basic type, interpolation and auxiliary storage")
+
+
+def _alias_key(declaration: Declaration) -> tuple[str, str, tuple[str, ...]]:
+    return (basic_type(declaration.type_name), declaration.interpolation or "smooth",
+            tuple(q for q in AUXILIARY if q in declaration.qualifiers))
+
+
+def _difference(first: Declaration, other: Declaration) -> str:
+    names = ("basic type", "interpolation", "auxiliary storage")
+    return next(name for name, a, b in zip(names, _alias_key(first), _alias_key(other)) if a != b)
+
+
 def _no_reader(readers: list[ShaderFile]) -> str:
     if len(readers) == 1:
         return f"no {STAGE_LABEL[readers[0].stage]} input of {readers[0].path}"
     return "no input of " + ", ".join(str(r.path) for r in readers) + " (its programs' next stages)"
 
 
-RULES = (InterpolationMismatch(), UnreadOutput())
+RULES = (InterpolationMismatch(), UnreadOutput(), LocationAliasMismatch())

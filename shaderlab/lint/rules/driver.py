@@ -7,10 +7,12 @@ program is retried in a child of its own so the one that crashes is named. Mesa'
 (``0:5(12): error: ...``) is parsed by shaderlab.execute.program.parse_driver_log; link messages
 carry no line, so the line of the declaration the message quotes is used.
 
-Where the two compilers disagree, the finding is a portability warning at the line (SL801 when
-the driver rejects, SL802 when glslang does); glslang's own errors keep deciding the exit status,
-so ``--driver`` adds information and ``--strict`` makes a disagreement fail. docs/rules-policy.md
-says why and gives the measured agreement with a conformance suite.
+Where the two compilers disagree, the finding is at the line the rejecting compiler names (SL801
+when the driver rejects, SL802 when glslang does). Each rejection is trusted unless its reason is
+the rejecting compiler's own implementation limit (shaderlab.lint.limits): a trusted driver
+rejection is an SL801 error, one for the driver's limit a warning, and glslang's errors for
+glslang's own limit become warnings. docs/rules-policy.md says why and gives the measured
+agreement with a conformance suite.
 """
 from __future__ import annotations
 
@@ -25,12 +27,12 @@ from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.stages import Stage
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import ShaderFile
+from shaderlab.lint.limits import DriverMessage, driver_limit, glslang_limit
 from shaderlab.lint.rules.base import AstRule, declaration_line
 
 if TYPE_CHECKING:
     from shaderlab.sandbox.job import ChildFailure
 
-DriverMessage = tuple[str, "int | None", "int | None", str, str]
 _QUOTED = re.compile(r"[`'\"]([A-Za-z_][A-Za-z_0-9]*)'")
 DRIVER_TIMEOUT = 30.0  # seconds for all programs of a run; llvmpipe compiles take milliseconds
 
@@ -98,27 +100,37 @@ class _DriverRule(AstRule):
 class DriverRejects(_DriverRule):
     code = "SL801"
     name = "driver-rejects"
-    severity = Severity.WARNING
-    summary = "the GL driver (lint --driver) rejects what glslang accepted: not portable to that driver"
+    severity = Severity.ERROR
+    summary = ("the GL driver (lint --driver) rejects what glslang accepted, or rejected only for "
+               "glslang's own limit; a warning where the driver's reason is its own limit")
     assumes = ("only with --driver; the driver is this machine's (Mesa llvmpipe here); a lone "
-               "file is compiled, not linked; glslang, the reference compiler, decides the exit "
-               "status (docs/rules-policy.md)")
+               "file is compiled, not linked. A rejection is trusted unless its reason is an "
+               "implementation limit of the driver (an extension it lacks, a version or profile "
+               "it does not support, a layout qualifier it does not implement): then it is a "
+               "portability warning (shaderlab.lint.limits, docs/rules-policy.md)")
     precision = ("on glslang's 178 compile tests (docs/rules-policy.md) the driver rejects 20 "
-                 "files glslang accepts; the suite expects 19 of them to pass (extensions and "
-                 "built-ins llvmpipe lacks): a portability fact, not a defect of the GLSL")
-    bad_example = "#version 330 compatibility\nout vec4 c;\nvoid main() {\n    c = vec4(1.0);\n}\n"
-    good_example = "#version 330 core\nout vec4 c;\nvoid main() {\n    c = vec4(1.0);\n}\n"
+                 "files glslang accepts: 17 for its own limits (warnings), 3 trusted (errors), "
+                 "of which the suite expects 1 to fail; cppRelaxSkipTokensErrors.vert (Mesa's "
+                 "preprocessor reads a skipped #if 0 block) and precise_struct_block.vert "
+                 "(Mesa's parser lacks precise on a block member) are Mesa's own defects")
+    bad_example = ("#version 110\nvoid main() {\n    const float x = sin(1.0);\n"
+                   "    gl_FragColor = vec4(x);\n}\n")
+    good_example = ("#version 110\nvoid main() {\n    float x = sin(1.0);\n"
+                    "    gl_FragColor = vec4(x);\n}\n")
 
     def check(self, context: FileContext) -> Iterable[Diagnostic]:
-        if context.driver is None or _glslang_errors(context):
+        if context.driver is None or (_glslang_errors(context) and glslang_limit(context.glslang) is None):
             return []
+        limit = driver_limit(context.driver)
+        severity = Severity.ERROR if limit is None else Severity.WARNING
+        why = "" if limit is None else " (the driver's own limit, not a verdict on the GLSL)"
         found = []
         for _, line, column, _, message in _errors(context.driver):
             if line is None:
                 quoted = _QUOTED.search(message)
                 line, column = declaration_line(context, quoted.group(1)) if quoted else (None, None)
-            found.append(Diagnostic(str(context.file.path), line, column, self.code, self.severity,
-                                    f"the GL driver rejects what glslang accepted: {message}"))
+            found.append(Diagnostic(str(context.file.path), line, column, self.code, severity,
+                                    f"the GL driver rejects what glslang accepted: {message}{why}"))
         return found
 
 

@@ -1,0 +1,7 @@
+#version 110
+// GLSL 1.10 has no built-in calls in constant expressions (1.20 added them): glslang 13.1.1
+// accepts this, the driver rightly rejects it, and its rejection is trusted (an error).
+void main() {
+    const float x = sin(1.0); // expect: SL801
+    gl_FragColor = vec4(x);
+}

@@ -1,0 +1,110 @@
+"""lint --driver's policy: a rejection decides unless it is the rejecting compiler's own limit.
+
+The message classes are tested on the two compilers' own wording, then the exit status end to
+end on the real glslang and the real llvmpipe driver, one shader per class.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from shaderlab.commands.lint import exit_code
+from shaderlab.diagnostics import Diagnostic, Severity
+from shaderlab.lint.api import lint_paths
+from shaderlab.lint.limits import driver_limit, glslang_limit
+
+CASES = Path(__file__).parent / "rule_cases"
+
+
+def glslang(*messages: tuple[Severity, str]) -> list[Diagnostic]:
+    return [Diagnostic("a.frag", 3, None, "GL001" if s is Severity.ERROR else "GL020", s, m)
+            for s, m in messages]
+
+
+def mesa(*messages: tuple[str, str]) -> list[tuple[str, int | None, int | None, str, str]]:
+    return [("a.frag", 3, 1, kind, text) for kind, text in messages]
+
+
+E, W = Severity.ERROR, Severity.WARNING
+
+
+@pytest.mark.parametrize(("found", "limit"), [
+    (glslang((E, "'#extension' : extension not supported: GL_EXT_draw_instanced")), True),
+    (glslang((W, "'#extension' : extension not supported: GL_NV_gpu_shader5"),
+             (E, "'variable indexing sampler array' : not supported for this version or the "
+                 "enabled extensions")), True),
+    (glslang((W, "'#extension' : extension is only partially supported: GL_ARB_gpu_shader5"),
+             (E, "'textureGatherOffsets' : no matching overloaded function found")), True),
+    # A feature the #version lacks, with no extension missing: the code's fault.
+    (glslang((E, "'\"offset\" on block member' : not supported for this version or the enabled "
+                 "extensions")), False),
+    # The first error is no cascade of the missing extension: a verdict on the code.
+    (glslang((W, "'#extension' : extension not supported: GL_EXT_texture_array"),
+             (E, "'[' : array index out of range '3'"),
+             (E, "'texture2DArray' : no matching overloaded function found")), False),
+    (glslang((E, "'x' : undeclared identifier")), False),
+    (glslang(), False),
+])
+def test_glslang_limits(found: list[Diagnostic], limit: bool) -> None:
+    assert (glslang_limit(found) is not None) is limit
+
+
+@pytest.mark.parametrize(("found", "limit"), [
+    (mesa(("error", "extension `GL_EXT_debug_printf' unsupported in fragment shader")), True),
+    (mesa(("error", "GLSL 4.60 is not supported. Supported versions are: 1.10, 1.20")), True),
+    (mesa(("error", "the compatibility profile is not supported")), True),
+    (mesa(("error", "unrecognized layout identifier `set'")), True),
+    (mesa(("warning", "extension `GL_KHR_shader_subgroup_vote' unsupported in compute shader"),
+          ("error", "`gl_SubgroupInvocationID' undeclared"),
+          ("error", "cannot construct `uvec4' from a non-numeric data type")), True),
+    (mesa(("warning", "extension `GL_3DL_array_objects' unsupported in fragment shader"),
+          ("error", "literal value `5000000000' out of range"),
+          ("error", "`x' undeclared")), False),
+    (mesa(("error", "initializer of const variable `x' must be a constant expression")), False),
+    (mesa(("warning", "`v2' used uninitialized")), False),
+])
+def test_driver_limits(found: list[tuple[str, int | None, int | None, str, str]], limit: bool) -> None:
+    assert (driver_limit(found) is not None) is limit
+
+
+@pytest.mark.parametrize(("case", "plain", "driven"), [
+    # glslang accepts, the driver rejects for a reason of the code: the driver's verdict fails it.
+    ("SL801/bad_const_builtin_110.frag", 0, 1),
+    # The driver rejects for its own limits (an extension, a profile): glslang's acceptance wins.
+    ("SL801/bad_driver_lacks_extension.frag", 0, 0),
+    ("SL801/bad_compatibility.frag", 0, 0),
+    # glslang rejects for its own limit, the driver accepts: the driver's acceptance wins.
+    ("SL802/bad_glslang_lacks_extension.frag", 1, 0),
+    ("SL802/bad_arrays_of_arrays.frag", 1, 0),
+    # Both reject for reasons of the code.
+    ("SL802/good_both_reject.frag", 1, 1),
+    ("SL801/good_core.frag", 0, 0),
+])
+def test_which_compiler_decides_the_exit_status(case: str, plain: int, driven: int,
+                                                tmp_path: Path) -> None:
+    shader = tmp_path / Path(case).name  # alone: no same-stem partner
+    shader.write_text((CASES / case).read_text())
+    assert exit_code(lint_paths([str(shader)]), strict=False) == plain
+    assert exit_code(lint_paths([str(shader)], driver=True), strict=False) == driven
+
+
+def test_a_limit_of_glslang_is_a_warning_that_says_why(tmp_path: Path) -> None:
+    shader = tmp_path / "a.frag"
+    shader.write_text((CASES / "SL802/bad_glslang_lacks_extension.frag").read_text())
+    found = lint_paths([str(shader)], driver=True).diagnostics
+    first = next(d for d in found if d.code == "GL001")
+    assert (first.severity, first.message) == (
+        Severity.WARNING, "'#extension': extension not supported: GL_ARB_arrays_of_arrays "
+        "(glslang's own limit: with --driver the GL driver's verdict decides)")
+
+
+def test_a_trusted_driver_rejection_is_an_error_and_a_limit_a_warning(tmp_path: Path) -> None:
+    trusted, limited = tmp_path / "t.frag", tmp_path / "l.frag"
+    trusted.write_text((CASES / "SL801/bad_const_builtin_110.frag").read_text())
+    limited.write_text((CASES / "SL801/bad_driver_lacks_extension.frag").read_text())
+    found = {Path(d.path).name: d for d in lint_paths([str(trusted), str(limited)], driver=True).diagnostics
+             if d.code == "SL801"}
+    assert found["t.frag"].severity is Severity.ERROR
+    assert found["l.frag"].severity is Severity.WARNING
+    assert found["l.frag"].message.endswith("(the driver's own limit, not a verdict on the GLSL)")
