@@ -88,6 +88,9 @@ def lint_verdicts(tests: list[Test], driver: bool) -> list[list[str]]:
             except ShaderlabError:  # the command prints it and exits 2 (e.g. glslang crashed)
                 verdicts.append(["fail"] * 4)
                 continue
+            if result.problems:  # a file lint cannot check (exit 2) fails under every policy
+                verdicts.append(["fail"] * 4)
+                continue
             verdicts.append(policies(result.diagnostics, exit_code(result, strict=False) != 0))
     return verdicts
 

@@ -71,6 +71,8 @@ def test_driver_limits(found: list[tuple[str, int | None, int | None, str, str]]
 @pytest.mark.parametrize(("case", "plain", "driven"), [
     # glslang accepts, the driver rejects for a reason of the code: the driver's verdict fails it.
     ("SL801/bad_const_builtin_110.frag", 0, 1),
+    # The same without #version: the version the host prepends is unknown, so a warning.
+    ("SL801/bad_no_version.vert", 0, 0),
     # The driver rejects for its own limits (an extension, a profile): glslang's acceptance wins.
     ("SL801/bad_driver_lacks_extension.frag", 0, 0),
     ("SL801/bad_compatibility.frag", 0, 0),

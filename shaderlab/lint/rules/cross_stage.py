@@ -101,13 +101,16 @@ class UnreadOutput(AstRule):
 
 
 _COMPONENT = re.compile(r"\bcomponent\s*=\s*\d+")
-_BASIC = (("dvec", "double"), ("dmat", "double"), ("double", "double"), ("ivec", "int"),
-          ("int", "int"), ("uvec", "uint"), ("uint", "uint"), ("bvec", "bool"), ("bool", "bool"))
+# The numerical type and bit width aliases must share: int and uint are both 32-bit integers.
+_BASIC = (("dvec", "double"), ("dmat", "double"), ("double", "double"), ("ivec", "integer"),
+          ("int", "integer"), ("uvec", "integer"), ("uint", "integer"), ("bvec", "bool"),
+          ("bool", "bool"))
 AUXILIARY = ("centroid", "sample", "patch")
 
 
 def basic_type(type_name: str) -> str:
-    """float for float, vec3, mat4; double, int, uint or bool for theirs; the name otherwise."""
+    """float for float, vec3, mat4; double for the doubles; integer for int, uint and their
+    vectors; bool for bool; the name otherwise."""
     if type_name.startswith(("vec", "mat")) or type_name == "float":
         return "float"
     return next((basic for prefix, basic in _BASIC if type_name.startswith(prefix)), type_name)
@@ -120,7 +123,8 @@ class LocationAliasMismatch(AstRule):
     summary = ("two inputs (or outputs) of one stage share a location through component "
                "qualifiers but differ in basic type, interpolation or auxiliary storage")
     assumes = ("GLSL 4.40 and ARB_enhanced_layouts: variables that share a location must have "
-               "the same basic type (float, double, int, uint) and the same interpolation and "
+               "the same numerical type and bit width (float, double, or a 32-bit integer: int "
+               "and uint may alias) and the same interpolation and "
                "auxiliary storage (centroid, sample, patch); newer glslang rejects this, 13.1.1 "
                "and Mesa accept it. Only variables outside blocks with a component qualifier")
     needs_ast = False

@@ -29,6 +29,7 @@ from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import ShaderFile
 from shaderlab.lint.limits import DriverMessage, driver_limit, glslang_limit
 from shaderlab.lint.rules.base import AstRule, declaration_line
+from shaderlab.lint.rules.portability import version_directive
 
 if TYPE_CHECKING:
     from shaderlab.sandbox.job import ChildFailure
@@ -107,7 +108,9 @@ class DriverRejects(_DriverRule):
                "file is compiled, not linked. A rejection is trusted unless its reason is an "
                "implementation limit of the driver (an extension it lacks, a version or profile "
                "it does not support, a layout qualifier it does not implement): then it is a "
-               "portability warning (shaderlab.lint.limits, docs/rules-policy.md)")
+               "portability warning (shaderlab.lint.limits, docs/rules-policy.md). A file without "
+               "#version gets a warning too: engines prepend #version (and defines) when they "
+               "load such a file, so GLSL 1.10, the version the driver reads, is a guess")
     precision = ("on glslang's 178 compile tests (docs/rules-policy.md) the driver rejects 20 "
                  "files glslang accepts: 17 for its own limits (warnings), 3 trusted (errors), "
                  "of which the suite expects 1 to fail; cppRelaxSkipTokensErrors.vert (Mesa's "
@@ -122,8 +125,11 @@ class DriverRejects(_DriverRule):
         if context.driver is None or (_glslang_errors(context) and glslang_limit(context.glslang) is None):
             return []
         limit = driver_limit(context.driver)
-        severity = Severity.ERROR if limit is None else Severity.WARNING
-        why = "" if limit is None else " (the driver's own limit, not a verdict on the GLSL)"
+        versioned = version_directive(context.file.text) is not None
+        severity = Severity.ERROR if limit is None and versioned else Severity.WARNING
+        why = (" (the driver's own limit, not a verdict on the GLSL)" if limit is not None else
+               "" if versioned else " (the file has no #version: the driver read it as GLSL 1.10, "
+               "and a host that prepends #version reads it otherwise)")
         found = []
         for _, line, column, _, message in _errors(context.driver):
             if line is None:
