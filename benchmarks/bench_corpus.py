@@ -193,7 +193,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f"bench_corpus: {path}: no such file or folder", file=sys.stderr)
             return 2
     judged = {(r["repo"], r["file"], int(r["line"] or 0), r["code"]): r["verdict"]
-              for path in args.judged for r in read_tsv(path)}
+              for path in args.judged for r in read_tsv(path)
+              if args.driver or not r["code"].startswith("SL8")}  # SL8xx: only with --driver
     found = findings_with_programs(args) if args.programs else findings_as_is(args)
     counts, lists = compare(found, judged)
     print("\n".join(table(counts, args.markdown, args.total)))

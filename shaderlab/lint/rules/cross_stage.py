@@ -69,6 +69,8 @@ class UnreadOutput(AstRule):
                "never writes gl_Position where another path does (an update pass run with "
                "GL_RASTERIZER_DISCARD), and every output of a stage without gl_Position whose "
                "fragment stage takes no input. A program without a fragment stage is not judged")
+    precision = ("on the 12-repository corpus (docs/rules-policy.md): 10 TP, 0 FP, 9 excluded "
+                 "(one program of several fragment objects that the corpus lists apart)")
     example_stage = Stage.VERTEX
     bad_example = ("#version 330 core\nin vec3 p;\nout vec3 color;\nout vec3 extra;\n"
                    "void main() {\n    color = p;\n    extra = p;\n    gl_Position = vec4(p, 1.0);\n}\n")
@@ -128,6 +130,9 @@ class LocationAliasMismatch(AstRule):
                "auxiliary storage (centroid, sample, patch); newer glslang rejects this, 13.1.1 "
                "and Mesa accept it. Only variables outside blocks with a component qualifier")
     needs_ast = False
+    precision = ("no finding on the 12-repository corpus (no component qualifier there); on "
+                 "glslang's 178 compile tests it fails the 4 invalid files glslang 13.1.1 and "
+                 "Mesa pass, and no valid one")
     bad_example = ("#version 440 core\nlayout(location = 1, component = 0) in float a;\n"
                    "layout(location = 1, component = 1) flat in int b;\nout vec4 c;\n"
                    "void main() {\n    c = vec4(a, float(b), 0.0, 1.0);\n}\n")

@@ -125,6 +125,9 @@ class MissingPosition(AstRule):
                "captures is not judged either: outputs with an xfb_ layout, or outputs beside "
                "a placeholder fragment stage that takes no input and no gl_FragCoord (GL ES "
                "needs one to link a transform feedback program)")
+    precision = ("no finding on the 12-repository corpus (docs/rules-policy.md); its 7 "
+                 "transform feedback programs and lone vertex shaders are not judged, and no "
+                 "program with a fragment stage lacks gl_Position")
     example_stage = Stage.VERTEX
     bad_example = "#version 330 core\nin vec3 p;\nout vec3 q;\nvoid main() {\n    q = p;\n}\n"
     good_example = ("#version 330 core\nin vec3 p;\nout vec3 q;\nvoid main() {\n    q = p;\n"

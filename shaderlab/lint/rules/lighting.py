@@ -58,7 +58,10 @@ class UnnormalizedInterpolant(_FlowRule):
                "position or colour; dot(v, v) (a squared length), v / length(v) and v * inversesqrt(dot(v, v)) "
                "are allowed; reflect()'s first argument only matters where the result's length does")
     precision = (_CORPUS + "25 TP, 4 FP (a ray direction whose length cancels out; voxel face normals "
-                 "that every vertex of a face shares, so interpolation keeps them unit)")
+                 "that every vertex of a face shares, so interpolation keeps them unit). Known "
+                 "problems with no general fix: the vertex stage does not show that a face's "
+                 "vertices share one table normal, and telling a length that cancels (p + d * t "
+                 "with t divided by dot(n, d)) needs algebra over the whole expression")
     bad_example = _PHONG_HEAD + ("    vec3 L = normalize(varyingLightDir);\n"
                                  "    color = vec4(kd * max(dot(varyingNormal, L), 0.0), 1.0);\n}\n")
     good_example = _PHONG_HEAD + ("    vec3 N = normalize(varyingNormal);\n"

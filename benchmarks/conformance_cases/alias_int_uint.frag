@@ -1,0 +1,7 @@
+#version 450
+layout(location = 0, component = 0) flat in uint u;
+layout(location = 0, component = 1) flat in int i;
+out vec4 c;
+void main() {
+    c = vec4(float(u), float(i), 0.0, 1.0);
+}

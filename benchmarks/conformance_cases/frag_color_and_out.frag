@@ -1,0 +1,6 @@
+#version 330 core
+out vec4 c;
+void main() {
+    c = vec4(1.0);
+    gl_FragColor = vec4(0.0);
+}

@@ -1,0 +1,4 @@
+uniform vec4 tint;
+void main() {
+    gl_FragColor = tint;
+}
