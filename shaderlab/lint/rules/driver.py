@@ -132,12 +132,20 @@ class DriverRejects(_DriverRule):
                "and a host that prepends #version reads it otherwise)")
         found = []
         for _, line, column, _, message in _errors(context.driver):
-            if line is None:
-                quoted = _QUOTED.search(message)
-                line, column = declaration_line(context, quoted.group(1)) if quoted else (None, None)
+            if not line:  # a link message, or Mesa's 0:0 for a whole-shader check
+                line, column = _quoted_declaration(context, message)
             found.append(Diagnostic(str(context.file.path), line, column, self.code, severity,
                                     f"the GL driver rejects what glslang accepted: {message}{why}"))
         return found
+
+
+def _quoted_declaration(context: FileContext, message: str) -> tuple[int | None, int | None]:
+    """Where the first name the message quotes that this file declares is declared."""
+    for quoted in _QUOTED.finditer(message):
+        line, column = declaration_line(context, quoted.group(1))
+        if line is not None:
+            return line, column
+    return None, None
 
 
 class DriverAccepts(_DriverRule):
