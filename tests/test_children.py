@@ -124,10 +124,15 @@ def test_a_macro_bomb_ends_at_the_compile_limits_in_one_line(tmp_path: Path, com
     target = BOMB / ("macro_bomb.yaml" if command == "check" else "macro_bomb.frag")
     done = subprocess.run([sys.executable, "-c", BOMB_RUN, command, str(target)], env=_environment(tmp_path / "tmp"),
                           capture_output=True, text=True, timeout=900)
-    assert done.stderr == (f"shaderlab: error: glslangValidator ran out of memory (limit 0.3 GiB) on "
-                           f"{BOMB / 'macro_bomb.frag'} (hint: look for macros that expand without bound or a "
-                           "huge generated shader)\n")
+    if command == "check":
+        assert done.stderr == (f"shaderlab: error: glslangValidator ran out of memory (limit 0.3 GiB) on "
+                               f"{BOMB / 'macro_bomb.frag'} (hint: look for macros that expand without bound "
+                               "or a huge generated shader)\n")
+    else:  # lint: the file's finding, as the other files get theirs (test_hostile_inputs)
+        assert done.stdout.splitlines()[0] == (
+            f"{BOMB / 'macro_bomb.frag'}: GL009 glslang exceeded its CPU-time or memory limit on this "
+            "file (or crashed); look for macros that expand without bound or a huge generated shader")
     code, parent_peak_mib, child_peak_mib = map(int, done.stdout.split()[-3:])
-    assert code == 2
+    assert code == (2 if command == "check" else 1)
     assert parent_peak_mib < 200  # glslang never ran in the parent
     assert child_peak_mib < 400  # the limit (300 MiB of data) held in every child

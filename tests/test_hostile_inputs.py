@@ -166,3 +166,46 @@ def test_check_output_never_overwrites_the_spec_or_its_shader(tmp_path: Path) ->
         assert run.stderr == (f"shaderlab: error: {target}: is one of the inputs; the report would overwrite it "
                               "(hint: give -o another file name)\n")
     assert (spec.read_text(), shader.read_text()) == before
+
+
+# Lowered compile limits (the defaults, 20 s of CPU and 1 GiB, take long here; the bomb outgrows
+# either), and a count of the children that did not finish: each is a compile at full limits.
+LINT_BOMB_RUN = """
+import sys
+from shaderlab.sandbox import batch, fork
+batch.CPU_SECONDS, batch.MEMORY_LIMIT = 60.0, 300 << 20
+failed = []
+finish = fork.finish
+def counting(child, watch_data=False):
+    ended = finish(child, watch_data)
+    failed.extend([] if ended.succeeded else [child.pid])
+    return ended
+fork.finish = counting
+from shaderlab.cli import main
+code = main(sys.argv[1:])
+print(code, len(failed))
+"""
+LINT_ERROR = "#version 430\nout vec4 fragColor;\nvoid main() { fragColor = vec4(undeclaredThing, 1.0); }\n"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("files", [2, 40])  # one share of files, and two (one per core)
+def test_a_macro_bomb_gets_its_finding_and_the_other_files_theirs(tmp_path: Path, files: int) -> None:
+    bomb = (ROOT / "tests" / "spec_cases" / "macro_bomb" / "macro_bomb.frag").read_text()
+    (tmp_path / "a_bomb.frag").write_text(bomb)
+    names = ["a_bomb.frag", "b_error.frag", *(f"c{i:02d}.frag" for i in range(files - 2))]
+    (tmp_path / "b_error.frag").write_text(LINT_ERROR)
+    for name in names[2:]:
+        (tmp_path / name).write_text(GOOD)
+    run = subprocess.run([sys.executable, "-c", LINT_BOMB_RUN, "lint", *names], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=300, env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert run.stderr == ""
+    *findings, summary, outcome = run.stdout.splitlines()
+    assert findings == [
+        "a_bomb.frag: GL009 glslang exceeded its CPU-time or memory limit on this file (or crashed); "
+        "look for macros that expand without bound or a huge generated shader",
+        "b_error.frag:3:32: GL003 'undeclaredThing': undeclared identifier"]
+    assert summary == f"2 errors, 0 warnings in 2 files ({files} files checked)"
+    code, failed_children = map(int, outcome.split())
+    assert code == 1
+    assert failed_children == 2  # its share's child, then its own: never once per file of the share

@@ -1,7 +1,9 @@
 """lint's forked shares (one child per core, shaderlab.lint.shares): the same findings, in the same
-order, as one process linting everything; a share whose child dies is linted again here."""
+order, as one process linting everything; a share whose child dies is linted again file by file."""
 from __future__ import annotations
 
+import os
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -9,7 +11,7 @@ import pytest
 from shaderlab.compile import Compiler, find_compiler
 from shaderlab.compile import libglslang as glslang_lib
 from shaderlab.compile.inprocess import symbol_table_versions
-from shaderlab.diagnostics import Diagnostic
+from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.stages import Stage
 from shaderlab.lint import shares as lint_shares
 from shaderlab.lint.api import lint_files
@@ -69,15 +71,47 @@ def test_forked_shares_find_what_one_process_finds(
     assert forked == alone
 
 
-def test_a_share_whose_child_dies_is_linted_here(
+def test_a_share_whose_child_dies_is_linted_again_file_by_file(
     two_cores: None, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     files = corpus()
     expected = run(files)
     real = glslang_lib.isolated_each
-    monkeypatch.setattr(glslang_lib, "isolated_each",
-                        lambda computes: [None, *real(computes[1:])])
+    calls: list[int] = []
+
+    parent = os.getpid()
+
+    def first_share_dies(computes: list[Callable[[], object]]) -> list[object]:
+        if os.getpid() != parent:  # a share's child compiles in itself
+            return real(computes)
+        calls.append(len(computes))
+        return [None, *real(computes[1:])] if len(calls) == 1 else real(computes)
+
+    monkeypatch.setattr(glslang_lib, "isolated_each", first_share_dies)
     assert run(files) == expected
+    first_share = lint_shares.shares(*group_programs(files), find_compiler(), driver=False)[0]
+    units = len(first_share[0]) + len(lint_shares._clusters(first_share[1]))
+    assert calls[0] == 2 and sum(calls[1:]) == units  # each unit of the dead share in a child
+
+
+def test_a_file_whose_own_child_dies_gets_one_finding(monkeypatch: pytest.MonkeyPatch) -> None:
+    files = [load_shader(ROOT / "shaders" / name) for name in ("flat.frag", "gouraud.frag")]
+    real = glslang_lib.isolated_each
+    parent = os.getpid()
+
+    def flat_dies(computes: list[Callable[[], object]]) -> list[object]:
+        if os.getpid() != parent:  # a share's child compiles in itself
+            return real(computes)
+        return [None, *real(computes[1:])]  # the share's child, then flat.frag's own child
+
+    expected = [d for d in run(files) if d.path.endswith("gouraud.frag")]
+    monkeypatch.setattr(glslang_lib, "isolated_each", flat_dies)
+    found = run(files)
+    assert found[0] == Diagnostic(
+        str(ROOT / "shaders" / "flat.frag"), None, None, "GL009", Severity.ERROR,
+        "glslang exceeded its CPU-time or memory limit on this file (or crashed); look for macros "
+        "that expand without bound or a huge generated shader", "glslang")
+    assert found[1:] == expected
 
 
 def test_few_files_are_not_split(two_cores: None) -> None:

@@ -164,7 +164,7 @@ def lint_files(
     singles, programs = group_programs(files) if linking is None else linking
     by_path = {f.path: f for f in files}
     parts = shares(singles, programs, compiler, driver)
-    if len(parts) == 1:
+    if driver:  # one share (see shares), linted in this process
         glslang, found = lint_part(singles, programs, by_path, compiler, rules, configs, driver)
         return glslang + found
     return lint_in_shares(files, parts, by_path, compiler, rules, configs)

@@ -3,11 +3,15 @@
 The rules are Python, so threads cannot run them in parallel, and glslang's compiles hardly
 gain from threads here either; a forked child (copy-on-write: nothing to import or load again)
 compiles its share, parses the ASTs and runs the rules, and sends the findings back as plain
-tuples. Each child is isolated as the single compile child was (shaderlab.compile.libglslang): if one
-dies, its share is linted again in this process, which isolates its compile as before. The
-findings come back in the order one process gives (glslang's for every file, then the rules').
-With the process backend (no library) each child runs the glslangValidator processes of its
-share, on its share of the cores.
+tuples. The findings come back in the order one process gives (glslang's for every file, then
+the rules'). With the process backend (no library) each child runs the glslangValidator
+processes of its share, on its share of the cores.
+
+A share whose child dies (glslang past its CPU time or data on a macro bomb, or a crash) is
+linted again unit by unit (a single file, or programs that share files), each in a child of its
+own and all at once: every other file gets its normal findings, and the unit that dies again gets
+one GL009 finding. A bomb is thus compiled at its full limits twice at most, however many files
+are linted beside it.
 """
 from __future__ import annotations
 
@@ -17,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 from shaderlab.compile import Compiler
 from shaderlab.diagnostics import Diagnostic, Severity
+from shaderlab.errors import ShaderlabError, ToolError
 from shaderlab.lint.files import ShaderFile
 from shaderlab.lint.part import lint_part
 
@@ -36,10 +41,56 @@ def lint_in_shares(
     if compiler.library:
         prepare_symbol_tables(compiler, (f.text.encode() for f in files))
     results = isolated_each([_forked_share(share, by_path, compiler, rules, configs) for share in parts])
-    done = [_from_tuples(result) if result is not None
-            else lint_part(*part, by_path, compiler, rules, configs, False)
-            for part, result in zip(parts, results)]
+    retry = [unit for part, result in zip(parts, results)
+             if not _linted(result) and len(_units(part)) > 1 for unit in _units(part)]
+    retried = iter([result for start in range(0, len(retry), REDO_AT_ONCE)
+                    for result in isolated_each([_forked_share(unit, by_path, compiler, rules, configs)
+                                                 for unit in retry[start:start + REDO_AT_ONCE]])])
+    outcomes: list[tuple[Share, Any]] = []
+    for part, result in zip(parts, results):
+        units = _units(part)
+        if _linted(result) or len(units) == 1:
+            outcomes.append((part, result))
+        else:
+            outcomes.extend((unit, next(retried)) for unit in units)
+    # An error that every piece raises is not any file's (glslang cannot run): it is raised.
+    errors = [result for _, result in outcomes if result is not None and result[0] == "error"]
+    if errors and len(errors) == len(outcomes):
+        raise ToolError(errors[0][1], hint=errors[0][2])
+    done = [_from_tuples(result) if _linted(result) else (_given_up(piece, result), [])
+            for piece, result in outcomes]
     return [d for glslang, _ in done for d in glslang] + [d for _, found in done for d in found]
+
+
+Linted = tuple[list[Diagnostic], list[Diagnostic]]
+# The pieces of a failed share are linted this many children at a time: a share holds hundreds
+# of files, and hundreds of children at once would crowd the machine for nothing.
+REDO_AT_ONCE = 8
+
+
+def _linted(result: Any) -> bool:
+    return result is not None and result[0] == "linted"
+
+
+def _units(part: Share) -> list[Share]:
+    """The smallest pieces a share can be linted in: each single, each cluster of programs."""
+    singles, programs = part
+    return [([f], []) for f in singles] + [([], cluster) for cluster in _clusters(programs)]
+
+
+_GAVE_UP = "GL009"  # glslang's internal error: the compile of this file could not finish
+
+
+def _given_up(unit: Share, result: Any) -> list[Diagnostic]:
+    singles, programs = unit
+    unit_files = list({id(f): f for f in [*singles, *(f for p in programs for f in p)]}.values())
+    if result is None:
+        message = ("glslang exceeded its CPU-time or memory limit on this file (or crashed); "
+                   "look for macros that expand without bound or a huge generated shader")
+    else:
+        message = result[1] + (f"; {result[2]}" if result[2] else "")
+    return [Diagnostic(str(f.path), None, None, _GAVE_UP, Severity.ERROR, message, "glslang")
+            for f in unit_files]
 
 
 # Fewer files per child than this and a fork (a few ms) costs more than it saves.
@@ -60,8 +111,7 @@ def shares(singles: list[ShaderFile], programs: list[list[ShaderFile]], compiler
     count = min(worker_count(), total // MIN_FILES_PER_SHARE)
     if count < 2:
         return [(singles, programs)]
-    units: list[tuple[list[ShaderFile], list[list[ShaderFile]]]] = [([f], []) for f in singles]
-    units.extend(([], cluster) for cluster in _clusters(programs))
+    units = _units((singles, programs))
     parts: list[Share] = []
     taken, start = 0, 0
     for index, (alone, linked) in enumerate(units):
@@ -97,10 +147,15 @@ def _clusters(programs: list[list[ShaderFile]]) -> list[list[list[ShaderFile]]]:
 
 def _forked_share(part: Share, by_path: Mapping[Path, ShaderFile], compiler: Compiler,
                   rules: Mapping[str, Rule], configs: Mapping[Path, Config] | None,
-                  ) -> Callable[[], tuple[list[tuple[object, ...]], list[tuple[object, ...]]]]:
-    def compute() -> tuple[list[tuple[object, ...]], list[tuple[object, ...]]]:
-        glslang, found = lint_part(*part, by_path, compiler, rules, configs, False)
-        return [_as_tuple(d) for d in glslang], [_as_tuple(d) for d in found]
+                  ) -> Callable[[], tuple[object, ...]]:
+    """("linted", glslang's tuples, the rules' tuples), or ("error", message, hint) when the
+    share raised an error that is not a finding (it crosses the pipe as a value)."""
+    def compute() -> tuple[object, ...]:
+        try:
+            glslang, found = lint_part(*part, by_path, compiler, rules, configs, False)
+        except ShaderlabError as error:
+            return ("error", error.message, error.hint)
+        return "linted", [_as_tuple(d) for d in glslang], [_as_tuple(d) for d in found]
     return compute
 
 
@@ -109,10 +164,9 @@ def _as_tuple(d: Diagnostic) -> tuple[object, ...]:
     return (d.path, d.line, d.column, d.code, d.severity.value, d.message, d.source)
 
 
-def _from_tuples(result: tuple[list[tuple[Any, ...]], list[tuple[Any, ...]]],
-                 ) -> tuple[list[Diagnostic], list[Diagnostic]]:
+def _from_tuples(result: tuple[Any, ...]) -> Linted:
     def diagnostic(t: tuple[Any, ...]) -> Diagnostic:
         return Diagnostic(t[0], t[1], t[2], t[3], Severity(t[4]), t[5], t[6])
 
-    glslang, found = result
+    _, glslang, found = result
     return [diagnostic(t) for t in glslang], [diagnostic(t) for t in found]
