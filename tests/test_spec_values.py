@@ -150,3 +150,32 @@ def test_the_float_resolver_leaves_pyyaml_itself_alone() -> None:
     import shaderlab.spec.yaml_lines  # noqa: F401 - its resolver must not leak into SafeLoader
 
     assert yaml.safe_load("a: 1e-4") == {"a": "1e-4"}
+
+
+BOOL_SPEC = """fragment: {shader}
+model: phong
+uniforms:
+  light: {{position: [5, 2, 2]}}
+  useTexture: true
+inputs:
+  varyingNormal: [0.0, 0.0, 1.0]
+  varyingLightDir: [0.0, 0.0, 1.0]
+  varyingVertPos: [0.0, 0.0, -4.0]
+"""
+
+
+def test_a_bool_uniform_the_model_does_not_read_takes_true(tmp_path: Path) -> None:
+    path = tmp_path / "spec.yaml"
+    path.write_text(BOOL_SPEC.format(shader=Path(__file__).parent.parent / "shaders" / "phong.frag"))
+    spec = load_spec(path)
+    assert spec.uniforms["useTexture"].boolean
+    assert float(spec.uniforms["useTexture"].constant) == 1.0  # type: ignore[arg-type]
+    assert not spec.uniforms["light.position"].boolean
+
+
+def test_a_texture_color_refuses_true_false() -> None:
+    from shaderlab.spec.textures import parse_texture
+
+    with pytest.raises(ValueError, match="true/false where a number is expected in a color"):
+        parse_texture({"color": [True, 0.0, 0.0]})
+    assert parse_texture({"color": [1, 0, 0]}).tolist() == [[[1.0, 0.0, 0.0, 1.0]]]

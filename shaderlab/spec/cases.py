@@ -14,7 +14,7 @@ from typing import overload
 import numpy as np
 
 from shaderlab.errors import SpecError
-from shaderlab.spec.expressions import ExpressionError, evaluate
+from shaderlab.spec.expressions import ExpressionError, Operand, evaluate
 from shaderlab.spec.model import Spec, Value
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)  # the GPU's float: a larger value reads as inf
@@ -148,6 +148,8 @@ class _Evaluator:
             with np.errstate(all="ignore"):  # a value that is not finite is reported below instead
                 array = _compute(value, self.count, self.rng, self.compute, self.known)
         except ExpressionError as error:
+            if error.operands is not None and value.expression is not None:
+                raise self._size_error(name, value, error.operands) from None
             raise SpecError(f"{name}: {error.message}", path=str(spec.path), line=value.line,
                             hint=error.hint) from None
         except (ValueError, KeyError, IndexError, np.linalg.LinAlgError) as error:
@@ -161,6 +163,35 @@ class _Evaluator:
         count = self.count
         self.done[name] = np.broadcast_to(array, (count, *array.shape[1:])) if array.shape[0] == 1 else array
         return self.done[name]
+
+
+    def _size_error(self, name: str, value: Value, operands: tuple[Operand, Operand]) -> SpecError:
+        """Sizes that do not match, each operand's named; the line is that of the value written
+        with the odd size: a name's own constant when the other side is not written in the
+        expression (``light.position: [5, 2]`` in ``light.position - varyingVertPos``), else the
+        expression's (``[1, 2] + offset``)."""
+        assert value.expression is not None
+        parts, line, culprit = [], value.line, None
+        for operand in operands:
+            source = self.definitions.get(operand.name) if operand.name is not None else None
+            where = f" (line {source.line})" if source is not None and source.line != value.line else ""
+            parts.append(f"{operand.text} is {_size(operand.shape)}{where}")
+        constants = [o for o in operands if o.name is not None and self.definitions[o.name].constant is not None]
+        if len(constants) == 1 and not any(o.literal for o in operands):
+            culprit = constants[0]
+            line = self.definitions[culprit.name or ""].line
+        hint = (f"give {culprit.name} the size the shader declares" if culprit is not None
+                else "give the operands the same size (or one of them a single number)")
+        return SpecError(f"{name}: sizes do not match in '{value.expression.text}': {', '.join(parts)}",
+                         path=str(self.spec.path), line=line, hint=hint)
+
+
+def _size(shape: tuple[int, ...]) -> str:
+    if shape in ((), (1,)):
+        return "a number"
+    if len(shape) == 1:
+        return f"a {shape[0]}-vector"
+    return "a " + "x".join(str(n) for n in shape) + " matrix"
 
 
 def _compute(value: Value, count: int, rng: np.random.Generator, compute, known) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -243,7 +274,11 @@ def _odd_one_out(spec: Spec, name: str, arrays: list[np.ndarray]) -> int | None:
     """The line of the first case whose value's size differs from the others' (the blocks are the
     explicit cases in order, then the sampled ones)."""
     shapes = [array.shape[1:] for array in arrays]
-    common = max(set(shapes), key=shapes.count)
+    # The spec's own entry (what a case that does not set the name, or a sampled case, gets) sets
+    # the size; without one, the size most cases give.
+    base = [shape for index, shape in enumerate(shapes)
+            if index >= len(spec.cases) or name not in spec.cases[index].values]
+    common = base[0] if base else max(set(shapes), key=shapes.count)
     for index, shape in enumerate(shapes):
         if shape != common and index < len(spec.cases):
             case = spec.cases[index]

@@ -25,6 +25,18 @@ class ExpressionError(Exception):
         super().__init__(message)
         self.message = message
         self.hint = hint
+        self.operands: tuple[Operand, Operand] | None = None  # of the operation whose sizes differ
+
+
+@dataclass(frozen=True)
+class Operand:
+    """One side of an operation that failed: its text, its shape (without the case axis), and the
+    spec name it is (None for a number, a list or a compound expression)."""
+
+    text: str
+    shape: tuple[int, ...]
+    name: str | None
+    literal: bool  # written in the expression itself: a number or a list
 
 
 SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
@@ -162,7 +174,12 @@ def _eval(node: ast.expr, lookup: Callable[[str], Array], known: Callable[[str],
         value = lookup(name)
         return _swizzle(value, swizzle) if swizzle else value
     if isinstance(node, ast.BinOp):
-        return _binary(node.op, _eval(node.left, lookup, known), _eval(node.right, lookup, known))
+        left, right = _eval(node.left, lookup, known), _eval(node.right, lookup, known)
+        try:
+            return _binary(node.op, left, right)
+        except ExpressionError as error:
+            error.operands = (_operand(node.left, left, known), _operand(node.right, right, known))
+            raise
     if isinstance(node, ast.UnaryOp):
         operand = _eval(node.operand, lookup, known)
         return -operand if isinstance(node.op, ast.USub) else operand
@@ -174,6 +191,19 @@ def _eval(node: ast.expr, lookup: Callable[[str], Array], known: Callable[[str],
         return FUNCTIONS[node.func.id](*args)
     except TypeError as error:
         raise ExpressionError(f"wrong arguments for {node.func.id}(): {error}") from None
+
+
+def _operand(node: ast.expr, value: Array, known: Callable[[str], bool]) -> Operand:
+    dotted = _dotted(node)
+    name, swizzle = split_name(dotted, known) if dotted is not None else (None, None)
+    if swizzle is not None:  # its size is the swizzle's, written in the expression
+        name = None
+    literal = isinstance(node, (ast.Constant, ast.List, ast.Tuple, ast.UnaryOp)) and not _names_in(node)
+    return Operand(ast.unparse(node), tuple(value.shape[1:]), name, literal)
+
+
+def _names_in(node: ast.expr) -> bool:
+    return any(isinstance(n, (ast.Name, ast.Attribute)) for n in ast.walk(node))
 
 
 def _swizzle(value: Array, swizzle: str) -> Array:

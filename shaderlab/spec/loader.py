@@ -27,10 +27,11 @@ from shaderlab.spec.model import (
     Spec,
     Tolerance,
 )
-from shaderlab.spec.model_use import parse_models
+from shaderlab.spec.model_use import names_models_read, parse_models
 from shaderlab.spec.textures import parse_texture
 from shaderlab.spec.values import (
     case_value_names,
+    check_booleans,
     flatten_section,
     parse_cases,
     parse_values,
@@ -89,6 +90,8 @@ def load_spec(path: Path | str) -> Spec:
     program = len(shaders) == 2
     _check_program_keys(ctx, raw, program)
     models = parse_models(ctx, raw, shaders)
+    check_booleans(ctx, [*uniforms.values(), *(v for case in cases for v in case.values.values())],
+                   names_models_read(models) | set(inputs))
     return Spec(
         path=path,
         name=str(raw.get("name", path.stem)),

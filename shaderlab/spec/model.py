@@ -30,6 +30,7 @@ class Value:
     expression: Expression | None = None  # derived from other values
     domain: Domain | None = None  # sampled per case
     preset: str | None = None  # set by a material preset: dropped when the shader lacks the member
+    boolean: bool = False  # a lone true/false (1.0/0.0): for a bool uniform only
 
     @property
     def depends_on(self) -> frozenset[str]:

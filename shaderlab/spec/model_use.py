@@ -112,3 +112,19 @@ def _model_map(ctx: SpecContext, value: LineDict, model: Any, options: dict[str,
                 raise ctx.error(f"map.{key}: {error.message}", line, error.hint) from None
         mapping[key] = target if isinstance(target, str) else number_array(ctx, f"map.{key}", target, line)
     return mapping, lines
+
+
+def names_models_read(models: dict[Stage, ModelUse]) -> set[str]:
+    """The spec names the reference models read as numbers: each quantity's source, or the
+    names its ``map`` entry uses."""
+    from shaderlab.reference import MODELS
+
+    names: set[str] = set()
+    for use in models.values():
+        for quantity in MODELS[use.name].quantities_for(use.options):
+            target = use.mapping.get(quantity.name, quantity.source)
+            if isinstance(target, str):
+                names.add(target)
+                if not is_plain_name(target):
+                    names |= set(parse_expression(target, lambda name: False).names)
+    return names

@@ -7,6 +7,8 @@ import numpy as np
 
 
 def _color(value: Any) -> np.ndarray:
+    if isinstance(value, bool) or (isinstance(value, list) and any(isinstance(v, bool) for v in value)):
+        raise ValueError("true/false where a number is expected in a color")
     color = np.asarray(value, dtype=np.float32)
     if color.shape == (3,):
         color = np.append(color, np.float32(1.0))

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from shaderlab.errors import close_match_hint
+from shaderlab.errors import SpecError, close_match_hint
 from shaderlab.spec import domains as dom
 from shaderlab.spec.context import SpecContext, mapping_section
 from shaderlab.spec.expressions import ExpressionError, parse_expression
@@ -75,7 +75,9 @@ def _value(ctx: SpecContext, name: str, raw: Any, line: int, known: set[str],
                             "give a value, an expression string or a material preset")
         return [Value(name, line, domain=_domain(ctx, name, raw, known))]
     if isinstance(raw, bool):
-        return [Value(name, line, constant=np.asarray(1.0 if raw else 0.0))]
+        if allow_domains:  # an input: GLSL has no bool shader inputs
+            raise not_a_number(ctx, name, line)
+        return [Value(name, line, constant=np.asarray(1.0 if raw else 0.0), boolean=True)]
     return [Value(name, line, constant=number_array(ctx, name, raw, line))]
 
 
@@ -93,6 +95,8 @@ def _preset(name: str, preset: str, line: int) -> list[Value]:
 def number_array(ctx: SpecContext, name: str, raw: Any, line: int, *, finite: bool = True) -> np.ndarray:
     """A number, vector or matrix. Non-finite numbers are refused (``finite``): a NaN uniform
     makes the reference NaN, and NaN expectations accept anything, so the check would be void."""
+    if isinstance(raw, bool):
+        raise not_a_number(ctx, name, line)
     if isinstance(raw, list) and any(isinstance(v, bool) for v in _leaves(raw)):
         raise ctx.error(f"{name}: true/false inside a list of numbers", line,
                         "write numbers (1.0, 0.0); a bool uniform takes a lone true or false")
@@ -110,6 +114,19 @@ def number_array(ctx: SpecContext, name: str, raw: Any, line: int, *, finite: bo
         raise ctx.error(f"{name}: the value is beyond float's range (3.4e38): the GPU would read inf", line,
                         "give numbers a float can hold")
     return array
+
+
+def not_a_number(ctx: SpecContext, name: str, line: int) -> SpecError:
+    return ctx.error(f"{name}: true/false where a number is expected", line,
+                     "write a number such as 1.0 or 0.0; only a bool uniform takes true or false")
+
+
+def check_booleans(ctx: SpecContext, values: Iterable[Value], numeric: set[str]) -> None:
+    """A lone true/false for a name the reference model reads (``numeric``) is an error: YAML's
+    true would pass as 1.0 (``shininess: true`` as a shininess of 1)."""
+    for value in values:
+        if value.boolean and value.name in numeric:
+            raise not_a_number(ctx, value.name, value.line)
 
 
 def _leaves(raw: list[Any]) -> Iterable[Any]:

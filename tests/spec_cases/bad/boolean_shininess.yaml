@@ -1,0 +1,14 @@
+# expect-error: {path}:14: material.shininess: true/false where a number is expected (hint: write a number such as 1.0 or 0.0; only a bool uniform takes true or false)
+fragment: ../../../shaders/phong.frag
+model: phong
+uniforms:
+  light: {position: [5, 2, 2]}
+  globalAmbient: [0.2, 0.2, 0.2, 1.0]
+  material: gold
+inputs:
+  varyingNormal: [0.0, 0.0, 1.0]
+  varyingLightDir: [0.0, 0.0, 1.0]
+  varyingVertPos: [0.0, 0.0, -4.0]
+cases:
+  - name: shiny
+    material.shininess: true
