@@ -115,6 +115,20 @@ def test_check_of_a_folder_with_an_unreadable_spec_checks_the_others(tmp_path: P
     assert "1 spec: 1 passed, 0 failed, 2 errors" in run.stdout
 
 
+def test_check_of_a_folder_reports_a_spec_broken_by_a_tab_and_checks_the_others(tmp_path: Path) -> None:
+    specs = tmp_path / "specs"
+    specs.mkdir()
+    text = (ROOT / "shader_specs" / "flat_fragment.yaml").read_text().replace("../shaders/", f"{ROOT / 'shaders'}/")
+    (specs / "a_good.yaml").write_text(text)
+    (specs / "b_tab.yaml").write_text("name: tabbed\n\tfragment: ../s.frag\n")
+    (specs / "c_rubric.yaml").write_text("parts:\n\t- spec: a_good.yaml\n")  # not a spec: skipped
+    run = shaderlab("check", "specs", "--examples", "0", cwd=tmp_path)
+    assert run.returncode == 2
+    assert run.stderr == ("shaderlab: error: specs/b_tab.yaml:2: invalid YAML: found character '\\t' that "
+                          "cannot start any token (hint: check indentation and quoting)\n")
+    assert "1 spec: 1 passed, 0 failed, 1 error" in run.stdout
+
+
 def test_generated_code_too_deep_for_the_rules_gets_a_finding_not_a_crash(tmp_path: Path) -> None:
     """An else-if chain of 350 and a sum of 400 terms: ordinary generated code, far deeper than
     hand-written shaders; glslang still checks it and the other files keep their findings."""

@@ -52,11 +52,15 @@ TOLERANCE_KEYS = ("atol", "rtol")
 
 
 def top_level_keys(text: str) -> set[str]:
-    """The keys at a YAML document's top level, read without parsing it (cheap for a folder scan)."""
+    """The keys at a YAML document's top level, read without parsing it (cheap for a folder scan).
+
+    A key indented with a tab counts: YAML refuses tabs in indentation, so ``\tfragment: ...`` is
+    a broken spec to report (its YAML error and line), not other YAML to skip."""
     keys = set()
     for line in text.splitlines():
-        if line[:1].isalpha() and ":" in line:
-            keys.add(line.split(":", 1)[0].strip())
+        key = line.lstrip("\t") if line[:1] == "\t" else line
+        if key[:1].isalpha() and ":" in key:
+            keys.add(key.split(":", 1)[0].strip())
     return keys
 
 
