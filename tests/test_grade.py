@@ -112,9 +112,11 @@ def test_a_failing_visible_part_shows_the_case_expected_actual_and_where(graded:
 
 def test_a_hidden_part_stays_hidden(graded: Path) -> None:
     hidden = _part(graded, "fay_wrong_hidden", "Blinn-Phong fragment shader")
-    assert (hidden["visibility"], hidden["output"], hidden["status"], hidden["score"]) == ("hidden", "failed", "failed", 0)
+    assert (hidden["visibility"], hidden["output"], hidden["status"], hidden["score"]) == (
+        "after_published", "failed", "failed", 0)
     assert _part(graded, "ada_perfect", "Blinn-Phong fragment shader")["output"] == "passed"
-    # The line students read sums the visible parts; Gradescope hides the total while a test is hidden.
+    # The line students read sums the visible parts; Gradescope hides the total while a test waits
+    # for publication (a Gradescope "hidden" test with points would show in the total).
     line = ("Lighting assignment (Gouraud, Phong, Blinn-Phong): 20.00/20.00 points in the visible parts "
             "(1 more part not shown here)")
     assert _results(graded, "fay_wrong_hidden")["output"] == line

@@ -169,8 +169,10 @@ def test_results_json_visibility_for_each_rubric_visibility() -> None:
                              "failed" if v == "hidden" else f"details {v}", f"details {v}")
                   for v in ("visible", "hidden", "after_due_date", "after_published"))
     tests = results_json(RUBRIC, SubmissionResult("ann", "ann", "/x", parts, 2.5))["tests"]
+    # A Gradescope "hidden" test still counts in the total students see (the specification's
+    # "Controlling Test Case Visibility"): a hidden part with points waits for publication instead.
     assert [(t["visibility"], t["output"]) for t in tests] == [
-        ("visible", "details visible"), ("hidden", "failed"),
+        ("visible", "details visible"), ("after_published", "failed"),
         ("after_due_date", "details after_due_date"), ("after_published", "details after_published")]
     assert [t["score"] for t in tests] == [1.5] * 4
 
@@ -189,9 +191,11 @@ def test_what_a_student_sees_of_a_class_with_a_hidden_part() -> None:
                                   "visible parts (1 more part not shown here)")
     assert [(t["name"], t["visibility"], t["output"]) for t in document["tests"]] == [
         ("Gouraud vertex shader", "visible", outputs[0]), ("Phong fragment shader", "visible", outputs[1]),
-        ("Blinn-Phong fragment shader", "hidden", "failed")]
-    # Gradescope keeps the total from students while a test is hidden; it needs it to grade.
+        ("Blinn-Phong fragment shader", "after_published", "failed")]
+    # Gradescope keeps the total from students while a test waits for publication (not for a
+    # "hidden" one, whose points would then show as total - visible tests); it needs it to grade.
     assert document["score"] == 21.75
+    assert all(t["visibility"] != "hidden" for t in document["tests"] if t["max_score"] > 0)
     page = student_report(RUBRIC, result, [])
     assert "4.50" not in page and "21.75" not in page and "all of" not in page
     assert ("<tr><td>Blinn-Phong fragment shader</td><td>not shown</td><td>hidden</td></tr>") in page

@@ -73,6 +73,6 @@ def test_every_report_has_the_pictures_of_both_visible_parts(graded: Path) -> No
 def test_the_hidden_part_shows_only_pass_or_fail(graded: Path) -> None:
     for student in CLASS:
         hidden = _tests(graded, student)[2]
-        assert (hidden["visibility"], hidden["output"]) == ("hidden", "passed" if hidden["score"] else "failed")
+        assert (hidden["visibility"], hidden["output"]) == ("after_published", "passed" if hidden["score"] else "failed")
     summary = json.loads((graded / "no_normalize" / "results.json").read_text())["output"]
     assert summary.startswith("World-space Blinn-Phong: 14.34/20.00 points in the visible parts")

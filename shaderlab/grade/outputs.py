@@ -4,15 +4,21 @@ results.json follows the Gradescope autograder specification: top level ``score`
 ``execution_time`` (seconds), ``output``, ``stdout_visibility``, ``tests``; each test ``name``,
 ``score``, ``max_score``, ``status`` ("passed"/"failed"), ``output``, ``visibility``.
 
-A part's rubric ``visibility`` is the test's Gradescope visibility: "visible" (always shown),
-"hidden" (never shown to students), "after_due_date", "after_published" (shown from then on).
-Gradescope's specification (gradescope-autograders.readthedocs.io/en/latest/specs/, "Controlling
-test case visibility") also keeps the submission's total score from students while a test is
-not shown to them, so the top-level ``score`` (all parts, which Gradescope needs to grade) cannot
-be set against the visible tests to work out a hidden one. The top-level ``output``, which
-students do see, sums the visible parts only. A hidden part's own output is "passed" or "failed"
-and nothing of its spec; everything the instructor needs is in feedback.txt (and on stdout in
-Gradescope mode, whose stdout students do not see).
+A part's rubric ``visibility`` becomes the test's Gradescope visibility. Gradescope's
+specification (https://gradescope-autograders.readthedocs.io/en/latest/specs/, "Controlling Test
+Case Visibility") says: "If test cases are hidden, students will not be able to see their total
+score. Test cases with visibility set to `hidden` don't affect this, since they should only be used
+for tests which don't contribute points to the total." A Gradescope ``hidden`` test with points
+would thus leak its score: students see the total (the top-level ``score``, all parts, which
+Gradescope needs to grade) and every visible test, and subtract. So a hidden part that carries
+points (every part does: a rubric refuses ``points: 0``) is an ``after_published`` test: it, and
+with it the total, stay from students until the instructor publishes the grades.
+"after_due_date" and "after_published" keep their meaning (the total waits with them).
+
+The top-level ``output``, which students do see, sums the visible parts only. A hidden part's
+own output is "passed" or "failed" and nothing of its spec; everything the instructor needs is
+in feedback.txt (and on stdout in Gradescope mode, ``stdout_visibility`` "hidden": only
+instructors see it).
 """
 from __future__ import annotations
 
@@ -28,8 +34,8 @@ from shaderlab.grade.rubric import Rubric
 from shaderlab.grade.runner import PartResult, SubmissionResult
 from shaderlab.grade.scoring import as_number
 
-# Rubric visibility -> Gradescope test visibility: the same words, the same meaning.
-GRADESCOPE_VISIBILITY = {"visible": "visible", "hidden": "hidden", "after_due_date": "after_due_date",
+# Rubric visibility -> Gradescope test visibility: a hidden part waits for publication (see above).
+GRADESCOPE_VISIBILITY = {"visible": "visible", "hidden": "after_published", "after_due_date": "after_due_date",
                          "after_published": "after_published"}
 
 
