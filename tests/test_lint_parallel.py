@@ -128,3 +128,14 @@ def test_symbol_tables_prepared_before_forking_are_the_declared_known_versions()
                b"#version 460 compatibility\n"]
     assert symbol_table_versions(sources) == {(330, "core"), (150, "core"), (100, ""),
                                               (300, "es"), (460, "compatibility")}
+
+
+def test_an_error_every_file_raises_in_its_child_is_raised_as_it_was(tmp_path: Path) -> None:
+    from shaderlab.errors import ToolError
+
+    files = [load_shader(ROOT / "shaders" / name) for name in ("flat.frag", "gouraud.frag")]
+    missing = find_compiler()._replace(library=None, path=str(tmp_path / "glslangValidator"))
+    with pytest.raises(ToolError) as raised:
+        run(files, missing)
+    # glslang cannot run at all: no file's finding, the one error of the run (as in one process)
+    assert str(raised.value).startswith("glslangValidator failed (exit code 127): ")

@@ -19,6 +19,7 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from shaderlab import errors
 from shaderlab.compile import Compiler
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ShaderlabError, ToolError
@@ -54,9 +55,9 @@ def lint_in_shares(
         else:
             outcomes.extend((unit, next(retried)) for unit in units)
     # An error that every piece raises is not any file's (glslang cannot run): it is raised.
-    errors = [result for _, result in outcomes if result is not None and result[0] == "error"]
-    if errors and len(errors) == len(outcomes):
-        raise ToolError(errors[0][1], hint=errors[0][2])
+    raised = [result for _, result in outcomes if result is not None and result[0] == "error"]
+    if raised and len(raised) == len(outcomes):
+        raise _error(raised[0])
     done = [_from_tuples(result) if _linted(result) else (_given_up(piece, result), [])
             for piece, result in outcomes]
     return [d for glslang, _ in done for d in glslang] + [d for _, found in done for d in found]
@@ -88,7 +89,7 @@ def _given_up(unit: Share, result: Any) -> list[Diagnostic]:
         message = ("glslang exceeded its CPU-time or memory limit on this file (or crashed); "
                    "look for macros that expand without bound or a huge generated shader")
     else:
-        message = result[1] + (f"; {result[2]}" if result[2] else "")
+        message = str(_error(result))
     return [Diagnostic(str(f.path), None, None, _GAVE_UP, Severity.ERROR, message, "glslang")
             for f in unit_files]
 
@@ -148,15 +149,25 @@ def _clusters(programs: list[list[ShaderFile]]) -> list[list[list[ShaderFile]]]:
 def _forked_share(part: Share, by_path: Mapping[Path, ShaderFile], compiler: Compiler,
                   rules: Mapping[str, Rule], configs: Mapping[Path, Config] | None,
                   ) -> Callable[[], tuple[object, ...]]:
-    """("linted", glslang's tuples, the rules' tuples), or ("error", message, hint) when the
-    share raised an error that is not a finding (it crosses the pipe as a value)."""
+    """("linted", glslang's tuples, the rules' tuples), or ("error", its class's name, message,
+    path, line, hint) when the share raised an error that is not a finding (it crosses the pipe
+    as a value)."""
     def compute() -> tuple[object, ...]:
         try:
             glslang, found = lint_part(*part, by_path, compiler, rules, configs, False)
         except ShaderlabError as error:
-            return ("error", error.message, error.hint)
+            return ("error", type(error).__name__, error.message, error.path, error.line, error.hint)
         return "linted", [_as_tuple(d) for d in glslang], [_as_tuple(d) for d in found]
     return compute
+
+
+def _error(result: tuple[Any, ...]) -> ShaderlabError:
+    """The error a child sent back, as the class it raised (one of shaderlab.errors)."""
+    _, name, message, path, line, hint = result
+    kind = getattr(errors, name, ToolError)
+    if not (isinstance(kind, type) and issubclass(kind, ShaderlabError)):
+        kind = ToolError
+    return kind(message, path=path, line=line, hint=hint)
 
 
 def _as_tuple(d: Diagnostic) -> tuple[object, ...]:
