@@ -176,14 +176,26 @@ class _Evaluator:
             source = self.definitions.get(operand.name) if operand.name is not None else None
             where = f" (line {source.line})" if source is not None and source.line != value.line else ""
             parts.append(f"{operand.text} is {_size(operand.shape)}{where}")
-        constants = [o for o in operands if o.name is not None and self.definitions[o.name].constant is not None]
-        if len(constants) == 1 and not any(o.literal for o in operands):
+        named = [o for o in operands if o.name is not None]
+        constants = [o for o in named if self.definitions[o.name or ""].constant is not None]
+        # A case's value whose size differs from the spec's own entry for it is the odd one first.
+        resized = [o for o in constants if self._resized_by_case(o.name or "")]
+        if len(resized) == 1:
+            culprit = resized[0]
+        elif len(constants) == 1 and not any(o.literal for o in operands):
             culprit = constants[0]
+        if culprit is not None:
             line = self.definitions[culprit.name or ""].line
         hint = (f"give {culprit.name} the size the shader declares" if culprit is not None
                 else "give the operands the same size (or one of them a single number)")
         return SpecError(f"{name}: sizes do not match in '{value.expression.text}': {', '.join(parts)}",
                          path=str(self.spec.path), line=line, hint=hint)
+
+
+    def _resized_by_case(self, name: str) -> bool:
+        value, own = self.definitions[name], {**self.spec.uniforms, **self.spec.inputs}.get(name)
+        return (own is not None and own is not value and own.constant is not None and value.constant is not None
+                and own.constant.shape != value.constant.shape)
 
 
 def _size(shape: tuple[int, ...]) -> str:
