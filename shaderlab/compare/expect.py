@@ -52,8 +52,22 @@ def model_quantities(spec: Spec, use: ModelUse, table: CaseTable) -> tuple[dict[
                 path=str(spec.path), line=use.line,
                 hint=f"set '{source or quantity.name}' under 'uniforms:' or 'inputs:', "
                      f"or map '{quantity.name}' to another name under 'map:'")
-        result[quantity.name] = _fit(spec, quantity.name, quantity.shape, array, table.count, use.line)
+        where = _source_line(spec, use, quantity.name, source, table)
+        label = f"{source}: " if isinstance(source, str) and source in table.values else ""
+        result[quantity.name] = _fit(spec, quantity.name, quantity.shape, array, table.count, where, label)
     return result, tuple(read)
+
+
+def _source_line(spec: Spec, use: ModelUse, quantity: str, source: object, table: CaseTable) -> int:
+    """The line of the value a quantity is read from: a ``map:`` entry's, else the spec value's
+    (a case's own where only it gives one, as the size check of the cases does), else the model's."""
+    if quantity in use.mapping and not (isinstance(source, str) and source in table.values):
+        return use.map_lines.get(quantity, use.line)
+    if isinstance(source, str):
+        for values in (spec.inputs, spec.uniforms, *(case.values for case in spec.cases)):
+            if source in values:
+                return values[source].line
+    return use.line
 
 
 def _mapped_expression(spec: Spec, use: ModelUse, quantity: str, source: object, table: CaseTable,
@@ -91,7 +105,7 @@ def _texture(spec: Spec, name: str, source: object, line: int) -> np.ndarray:
 
 
 def _fit(spec: Spec, name: str, shape: tuple[int, ...], array: np.ndarray, count: int,
-         line: int) -> np.ndarray:
+         line: int, label: str = "") -> np.ndarray:
     """Broadcast to (count, *shape); a 3-vector where 4 are expected gets w (alpha) = 1."""
     got = array.shape[1:]
     if shape == () and got in ((), (1,)):
@@ -99,7 +113,7 @@ def _fit(spec: Spec, name: str, shape: tuple[int, ...], array: np.ndarray, count
     elif shape == (4,) and got == (3,):
         array = np.concatenate([array, np.ones((array.shape[0], 1))], axis=1)
     elif got != shape:
-        raise SpecError(f"model quantity '{name}' takes shape {list(shape)}, the value has {list(got)}",
+        raise SpecError(f"{label}model quantity '{name}' takes shape {list(shape)}, the value has {list(got)}",
                         path=str(spec.path), line=line)
     # A read-only view, not a copy: a spec's constants (material, light colors) would otherwise
     # be a dozen (count, 4) float64 arrays, 32 MB each at a million cases. The models only read.
