@@ -27,10 +27,11 @@ from shaderlab.spec.model import (
     Spec,
     Tolerance,
 )
-from shaderlab.spec.model_use import parse_models
+from shaderlab.spec.model_use import names_models_read, parse_models
 from shaderlab.spec.textures import parse_texture
 from shaderlab.spec.values import (
     case_value_names,
+    check_booleans,
     flatten_section,
     parse_cases,
     parse_values,
@@ -51,11 +52,15 @@ TOLERANCE_KEYS = ("atol", "rtol")
 
 
 def top_level_keys(text: str) -> set[str]:
-    """The keys at a YAML document's top level, read without parsing it (cheap for a folder scan)."""
+    """The keys at a YAML document's top level, read without parsing it (cheap for a folder scan).
+
+    A key indented with a tab counts: YAML refuses tabs in indentation, so ``\tfragment: ...`` is
+    a broken spec to report (its YAML error and line), not other YAML to skip."""
     keys = set()
     for line in text.splitlines():
-        if line[:1].isalpha() and ":" in line:
-            keys.add(line.split(":", 1)[0].strip())
+        key = line.lstrip("\t") if line[:1] == "\t" else line
+        if key[:1].isalpha() and ":" in key:
+            keys.add(key.split(":", 1)[0].strip())
     return keys
 
 
@@ -89,6 +94,8 @@ def load_spec(path: Path | str) -> Spec:
     program = len(shaders) == 2
     _check_program_keys(ctx, raw, program)
     models = parse_models(ctx, raw, shaders)
+    check_booleans(ctx, [*uniforms.values(), *(v for case in cases for v in case.values.values())],
+                   names_models_read(models) | set(inputs))
     return Spec(
         path=path,
         name=str(raw.get("name", path.stem)),
