@@ -320,10 +320,9 @@ def test_a_warm_run_loads_no_glslang_no_rule_and_forks_nothing(project: Path) ->
     env = {k: v for k, v in os.environ.items() if k != "SHADERLAB_NO_CACHE"}
     cold, warm = (subprocess.run([sys.executable, "-c", script, run], cwd=project, env=env,
                                  capture_output=True, text=True, check=False) for run in ("cold", "warm"))
-    # lit.frag's #include goes to a glslangValidator process, cold
-    assert cold.stdout.splitlines()[-1] == ("1 ['dataclasses', 'shaderlab.compile.inprocess', "
-                                            "'shaderlab.lint.part', 'shaderlab.lint.rules', "
-                                            "'subprocess']"), cold.stderr
+    # cold, the rules and glslang load (the compiles themselves run in forked children)
+    assert cold.stdout.splitlines()[-1] == ("1 ['shaderlab.compile.inprocess', 'shaderlab.lint.part', "
+                                            "'shaderlab.lint.rules']"), cold.stderr
     assert warm.stdout.splitlines()[-1] == "1 []", warm.stderr
 
 
