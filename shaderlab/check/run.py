@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -30,6 +30,7 @@ from shaderlab.glsl.linker_objects import Declarations
 from shaderlab.glsl.source import read_source
 from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.types import Variable
+from shaderlab.sandbox.worker import Workers
 from shaderlab.spec import Spec, load_spec
 from shaderlab.spec.cases import CaseTable, build_cases, uniform_values
 
@@ -45,6 +46,8 @@ class CheckOptions:
     isolate: bool = True  # False runs in-process (tests, benchmarks)
     examples: int | None = None  # Hypothesis examples per property; None: the spec's; 0: no properties
     profile: str | None = None  # Hypothesis profile (shaderlab.properties.profiles); None: the default
+    # Warm GPU workers (shaderlab.check.workers) that run the GPU jobs; None: a child per job.
+    workers: Workers | None = field(default=None, compare=False)
 
 
 def with_overrides(spec: Spec, overrides: Mapping[Stage, Path]) -> Spec:
@@ -228,13 +231,15 @@ def _execute(func: Callable[[J], T], job: J, options: CheckOptions) -> T | RunFa
 
 
 def _start(func: Callable[[J], T], job: J, options: CheckOptions) -> Callable[[], T | RunFailure]:
-    """_execute in two steps: the child starts now, the returned call waits for its outcome."""
+    """_execute in two steps: the job starts now (a child of its own, or on a warm worker of
+    ``options.workers``), the returned call waits for its outcome."""
     if not options.isolate:
         return lambda: _outcome(lambda: func(job))
     from shaderlab.sandbox.job import start_isolated
 
     kwargs = {} if options.memory_limit is None else {"memory_limit": options.memory_limit}
-    wait = start_isolated(func, (job,), timeout=options.timeout, **kwargs)
+    start = start_isolated if options.workers is None else options.workers.submit
+    wait = start(func, (job,), timeout=options.timeout, **kwargs)
     return lambda: _outcome(wait)
 
 

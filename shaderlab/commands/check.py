@@ -15,8 +15,7 @@ from shaderlab.errors import (
 )
 from shaderlab.glsl.stages import Stage, parse_stage_name
 from shaderlab.sandbox.fork import cpu_seconds
-from shaderlab.spec.loader import looks_like_spec
-from shaderlab.spec.yaml_lines import MAX_SPEC_BYTES
+from shaderlab.sandbox.worker import Workers
 
 HELP = "run shaders for real and compare their outputs with the NumPy lighting reference"
 SPEC_SUFFIXES = (".yaml", ".yml")
@@ -101,6 +100,9 @@ def collect_specs(arguments: list[str]) -> tuple[list[Path], list[str]]:
 def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     """The specs under ``folder``; a file that cannot be read is an error of its own (the other
     specs still run)."""
+    from shaderlab.spec.loader import looks_like_spec
+    from shaderlab.spec.yaml_lines import MAX_SPEC_BYTES
+
     found: list[Path] = []
     errors: list[str] = []
     for path in sorted(folder.rglob("*")):
@@ -130,6 +132,16 @@ def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from shaderlab.check.workers import gpu_workers
+
+    # The GPU worker first, before the heavy imports: its own imports and EGL context overlap
+    # this process loading the specs and compiling the shaders (on the second core).
+    with gpu_workers() as workers:
+        workers.start()
+        return _run(args, workers)
+
+
+def _run(args: argparse.Namespace, workers: Workers) -> int:
     from shaderlab.check.run import CheckOptions, check_spec
     from shaderlab.compile import find_compiler
     from shaderlab.report.check_formats import CHECK_FORMATS
@@ -148,7 +160,7 @@ def run(args: argparse.Namespace) -> int:
 
         check_profile(args.profile)
     options = CheckOptions(samples=args.samples, seed=args.seed, timeout=args.timeout,
-                           examples=args.examples, profile=args.profile)
+                           examples=args.examples, profile=args.profile, workers=workers)
     results = []
     for spec in specs:
         try:

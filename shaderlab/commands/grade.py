@@ -159,6 +159,7 @@ def _summary(args: argparse.Namespace, rubric, results) -> None:  # type: ignore
 
 def _gradescope(args: argparse.Namespace, rubric) -> int:  # type: ignore[no-untyped-def]
     """Gradescope runs one container per submission: this process grades exactly that one."""
+    from shaderlab.check.workers import gpu_workers
     from shaderlab.grade import GradeOptions, find_submissions, grade_submission
     from shaderlab.grade.outputs import instructor_text, write_results_json
     from shaderlab.grade.runner import preload_children
@@ -167,7 +168,9 @@ def _gradescope(args: argparse.Namespace, rubric) -> int:  # type: ignore[no-unt
     folder = (args.submissions[0] if args.submissions else None) or root / "submission"
     submission = find_submissions(folder, rubric, single=True)[0]
     preload_children()
-    result = grade_submission(rubric, submission, GradeOptions(timeout=args.timeout))
+    with gpu_workers() as workers:  # one GL context for all the parts
+        workers.start()
+        result = grade_submission(rubric, submission, GradeOptions(timeout=args.timeout, workers=workers))
     target = (args.out or root / "results") / "results.json"
     try:
         write_results_json(target, rubric, result)

@@ -11,8 +11,11 @@ from shaderlab.sandbox.job import forbid_fork
 
 INSTALL_HINT = "install Mesa's EGL and DRI drivers: apt-get install libegl1 libgl1-mesa-dri (Debian/Ubuntu)"
 
-# glcontext dlopens the unversioned names first; those exist only with the -dev packages.
-_LIBRARY_CHOICES: tuple[dict[str, str], ...] = ({}, {"libgl": "libGL.so.1", "libegl": "libEGL.so.1"})
+# The versioned names first: every Mesa install has them, and naming them spares glcontext's
+# ctypes.util.find_library, which starts `ldconfig -p` processes (~20 ms per context). Then
+# glcontext's own search (the unversioned names, which exist only with the -dev packages).
+# GLCONTEXT_LINUX_LIBGL / GLCONTEXT_LINUX_LIBEGL still override both.
+_LIBRARY_CHOICES: tuple[dict[str, str], ...] = ({"libgl": "libGL.so.1", "libegl": "libEGL.so.1"}, {})
 
 _context: moderngl.Context | None = None
 _keeper_fbo: moderngl.Framebuffer | None = None
@@ -70,3 +73,13 @@ def limit(name: str) -> int:
     """An integer GL_MAX_* limit of the context."""
     value = get_context().info[name]
     return int(value[0] if isinstance(value, tuple) else value)
+
+
+def reset_state() -> None:
+    """GL's state as a new context has it, for the next user of this one: nothing enabled, the
+    default depth function, the 1x1 framebuffer bound, no error pending."""
+    ctx = get_context()
+    ctx.enable_only(moderngl.NOTHING)
+    ctx.depth_func = "<"
+    bind_keeper_framebuffer()
+    _ = ctx.error

@@ -1,11 +1,14 @@
-"""Grade submissions: each part of each submission in its own child process with limits.
+"""Grade submissions: each part of each submission as one job on a warm worker, with limits.
 
-Why a child per part and not per spec: the part is what a student is scored on, and one child
-covers everything a submission can make run long or crash -- glslang on a pathological file, the
-GL driver, the NumPy comparison of what came back -- under one CPU-time and memory limit, so a
-runaway Gouraud shader costs its own part and the other parts still score. Inside the child the
-checker runs in-process (it is already isolated). ``-j N`` grades N submissions at once from
-threads of the parent, which only wait on children and add up scores.
+A worker (shaderlab.sandbox.worker) is a child that makes its GL context once and then runs
+part after part, each under the part's own CPU-time and memory limits; a part that hits them or
+crashes takes its worker along, and a fresh one serves the next part. Why a job per part and not
+per spec: the part is what a student is scored on, and one job covers everything a submission can
+make run long or crash -- glslang on a pathological file, the GL driver, the NumPy comparison of
+what came back -- under one CPU-time and memory limit, so a runaway Gouraud shader costs its own
+part and the other parts still score. Inside the worker the checker runs in-process (it is
+already isolated). ``-j N`` grades N submissions at once on N workers, from threads of the
+parent, which only wait on the workers and add up scores.
 """
 from __future__ import annotations
 
@@ -17,6 +20,7 @@ from dataclasses import dataclass, field, replace
 from decimal import Decimal
 from pathlib import Path
 
+from shaderlab.check.workers import gpu_workers
 from shaderlab.compare.results import SpecResult
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ShaderlabError
@@ -25,6 +29,7 @@ from shaderlab.grade import feedback
 from shaderlab.grade.rubric import Part, Rubric
 from shaderlab.grade.scoring import deductions, fraction, part_score, spec_passed
 from shaderlab.grade.submissions import Submission, part_files
+from shaderlab.sandbox.worker import Workers
 
 # A part shaderlab itself could not grade (a bug, a missing tool): never the student's fault, so
 # the command exits non-zero and the instructor regrades instead of trusting the 0.
@@ -145,6 +150,9 @@ class SubmissionResult:
 class GradeOptions:
     timeout: float | None = None  # overrides every part's own limit
     isolate: bool = True  # False: in this process (tests of scoring only)
+    # Warm workers the parts run on (shaderlab.check.workers); None: a child per part
+    # (grade_class makes a pool of ``jobs`` workers itself).
+    workers: Workers | None = field(default=None, compare=False)
 
 
 def grade_submission(rubric: Rubric, submission: Submission, options: GradeOptions = GradeOptions()) -> SubmissionResult:
@@ -177,8 +185,9 @@ def _run(job: PartJob, part: Part, rubric: Rubric, options: GradeOptions) -> Par
         return grade_part_job(job)
     limits = {} if rubric.memory_limit is None else {"memory_limit": rubric.memory_limit}
     timeout = options.timeout if options.timeout is not None else part.timeout
+    run = run_isolated if options.workers is None else options.workers.run
     try:
-        outcome = run_isolated(grade_part_job, (job,), timeout=timeout, **limits)
+        outcome = run(grade_part_job, (job,), timeout=timeout, **limits)
     except ShaderlabError as error:  # raised in the child: the tool, not the student, failed
         return f"{INTERNAL_ERROR}: {INTERNAL_MESSAGE}: {error}"
     if isinstance(outcome, ChildFailure):
@@ -245,8 +254,13 @@ def grade_class(rubric: Rubric, submissions: Sequence[Submission], options: Grad
                 finish: Callable[[SubmissionResult], None] | None = None) -> list[SubmissionResult]:
     """Every submission, ``jobs`` at a time; results in the submissions' (sorted) order.
     ``finish`` runs in the grading thread right after each submission (writing its report)."""
-    if options.isolate:
+    if options.isolate and options.workers is None:
         preload_children()
+        # ``jobs`` warm workers, forked from this thread (they die with it), each serving parts
+        # one after another: a part pays no process start nor GL context of its own.
+        with gpu_workers(jobs) as workers:
+            workers.start()
+            return grade_class(rubric, submissions, replace(options, workers=workers), jobs, progress, finish)
     results: list[SubmissionResult | None] = [None] * len(submissions)
     done = 0
     lock = threading.Lock()

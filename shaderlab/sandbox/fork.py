@@ -32,7 +32,7 @@ import time
 from collections.abc import Callable
 
 _PR_SET_PDEATHSIG = 1  # linux/prctl.h
-_TICK_SECONDS = 0.02  # how often the parent looks at a waiting child's CPU time and data size
+TICK_SECONDS = 0.02  # how often the parent looks at a waiting child's CPU time and data size
 _REAP_SECONDS = 5.0  # after SIGKILL, how long to wait for the kernel to end the child
 _CLOCK_TICKS = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 # The wall-clock backstop: this many times the CPU limit, times the runnable work per core, plus
@@ -60,7 +60,7 @@ WALL = "wall"  # ... it was still running at the wall-clock backstop
 
 # pipe() and fork() under one lock: a child forked on another thread in between would hold the
 # write end of this child's pipe, and the parent would not see this child's end until that one's.
-_FORK_LOCK = threading.Lock()
+FORK_LOCK = threading.Lock()
 _running = 0  # children started and not yet waited for (the load that scales the backstop)
 
 
@@ -147,7 +147,7 @@ def start(work: Callable[[], bytes], limits: Limits, *, own_group: bool = True) 
     raised. ``own_group``: its own process group, so that a kill takes its helpers along."""
     global _running
     parent = os.getpid()
-    with _FORK_LOCK:
+    with FORK_LOCK:
         read_fd, write_fd = os.pipe()
         pid = os.fork()
         if pid == 0:  # pragma: no cover - the child's coverage is not collected
@@ -158,25 +158,37 @@ def start(work: Callable[[], bytes], limits: Limits, *, own_group: bool = True) 
     return Child(pid, read_fd, limits, own_group)
 
 
+def count_running(change: int) -> None:
+    """A child that is not started and finished here (a worker between jobs is not running)."""
+    global _running
+    with FORK_LOCK:
+        _running += change
+
+
 def adopt(pid: int, read_fd: int, limits: Limits) -> Child:
     """A child started otherwise (a fresh interpreter that limits itself as _run_child does),
     to wait for with finish."""
     global _running
-    with _FORK_LOCK:
+    with FORK_LOCK:
         _running += 1
     return Child(pid, read_fd, limits, own_group=True)
 
 
+def become_child(parent: int, own_group: bool) -> None:
+    """In a child just forked under FORK_LOCK: free the lock (copied held: the child's own
+    forks need it), its own process group if ``own_group``, and death with ``parent``."""
+    global FORK_LOCK, _running
+    FORK_LOCK, _running = threading.Lock(), 0
+    if own_group:
+        os.setpgid(0, 0)
+    die_with_parent(parent)
+
+
 def _run_child(work: Callable[[], bytes], limits: Limits, own_group: bool, parent: int,
                write_fd: int) -> None:
-    global _FORK_LOCK, _running
-    # The lock was copied held (the parent forked under it): this child's own forks need it free.
-    _FORK_LOCK, _running = threading.Lock(), 0
     code = 0
     try:
-        if own_group:
-            os.setpgid(0, 0)
-        die_with_parent(parent)
+        become_child(parent, own_group)
         apply_limits(limits)
         data = work()
         with os.fdopen(write_fd, "wb") as pipe:
@@ -208,7 +220,7 @@ def finish(child: Child, watch_data: bool = False) -> Ended:
         poller = select.poll()
         poller.register(child.read_fd, select.POLLIN | select.POLLHUP)
         while True:
-            if poller.poll(_TICK_SECONDS * 1000):
+            if poller.poll(TICK_SECONDS * 1000):
                 chunk = os.read(child.read_fd, 1 << 20)
                 if not chunk:
                     break
@@ -218,15 +230,15 @@ def finish(child: Child, watch_data: bool = False) -> Ended:
                 peak = max(peak, data_bytes(child.pid))
             killed = _over_limit(child)
             if killed is not None:
-                _kill(child)
+                kill(child.pid, child.own_group)
                 break
         done = True
     finally:
         if not done:  # interrupted here (Ctrl-C): the child must not run on
-            _kill(child)
+            kill(child.pid, child.own_group)
         os.close(child.read_fd)
-        status, cpu = _reap(child)
-        with _FORK_LOCK:
+        status, cpu = reap(child.pid, child.own_group)
+        with FORK_LOCK:
             _running -= 1
     return Ended(b"".join(chunks), status, cpu, time.monotonic() - child.started, peak, killed)
 
@@ -235,41 +247,42 @@ def _over_limit(child: Child) -> str | None:
     cpu_limit = child.limits.cpu_seconds
     if cpu_limit is None:
         return None
-    if _cpu_seconds(child.pid) >= cpu_limit:
+    if process_cpu_seconds(child.pid) >= cpu_limit:
         return CPU
     if time.monotonic() - child.started >= backstop_seconds(cpu_limit):
         return WALL
     return None
 
 
-def _kill(child: Child) -> None:
+def kill(pid: int, own_group: bool = True) -> None:
+    """SIGKILL a child (its process group with ``own_group``: its helpers too)."""
     try:
-        if child.own_group:
-            os.killpg(child.pid, signal.SIGKILL)
+        if own_group:
+            os.killpg(pid, signal.SIGKILL)
         else:
-            os.kill(child.pid, signal.SIGKILL)
+            os.kill(pid, signal.SIGKILL)
     except (ProcessLookupError, PermissionError):
         try:
-            os.kill(child.pid, signal.SIGKILL)  # it had not made its group yet
+            os.kill(pid, signal.SIGKILL)  # it had not made its group yet
         except ProcessLookupError:
             pass
 
 
-def _reap(child: Child) -> tuple[int, float]:
-    """Wait for the child (SIGKILL it if it outlives its pipe for long): (status, CPU seconds)."""
+def reap(pid: int, own_group: bool = True) -> tuple[int, float]:
+    """Wait for a child (SIGKILL it if it outlives its pipe for long): (status, CPU seconds)."""
     deadline = time.monotonic() + _REAP_SECONDS
     while True:
-        pid, status, usage = os.wait4(child.pid, os.WNOHANG)
-        if pid:
+        found, status, usage = os.wait4(pid, os.WNOHANG)
+        if found:
             return status, usage.ru_utime + usage.ru_stime
         if time.monotonic() > deadline:
-            _kill(child)
-            _, status, usage = os.wait4(child.pid, 0)
+            kill(pid, own_group)
+            _, status, usage = os.wait4(pid, 0)
             return status, usage.ru_utime + usage.ru_stime
         time.sleep(0.001)
 
 
-def _cpu_seconds(pid: int) -> float:
+def process_cpu_seconds(pid: int) -> float:
     """User + system time of all the child's threads so far (/proc/PID/stat fields 14 and 15)."""
     try:
         with open(f"/proc/{pid}/stat", "rb") as stat:

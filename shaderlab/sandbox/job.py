@@ -65,34 +65,39 @@ def preload(*modules: str) -> None:
             continue  # an optional module: the child imports what it needs or reports it
 
 
+def fork_forbidden() -> str | None:
+    """Why this process must not fork a child that makes a GL context, None if it may."""
+    return _forbidden
+
+
 def forbid_fork(reason: str) -> None:
     """From now on each child is a fresh interpreter: this process holds ``reason``."""
     global _forbidden
     _forbidden = reason
 
 
-def _one_line(error: BaseException) -> str:
+def one_line(error: BaseException) -> str:
     text = str(error).strip().splitlines()
     return f"{type(error).__name__}: {text[0]}" if text else type(error).__name__
 
 
-def _message(func: Callable[..., Any], args: tuple[Any, ...]) -> bytes:
+def message(func: Callable[..., Any], args: tuple[Any, ...]) -> bytes:
     """In the child: ``func(*args)``'s result or error, pickled for the parent."""
     try:
-        message: tuple[str, Any] = ("ok", func(*args))
+        reply: tuple[str, Any] = ("ok", func(*args))
     except MemoryError:
-        message = ("memory", None)
+        reply = ("memory", None)
     except ShaderlabError as error:
-        message = ("shaderlab", (type(error), error.args, dict(vars(error))))
+        reply = ("shaderlab", (type(error), error.args, dict(vars(error))))
     except BaseException as error:  # noqa: BLE001 - a bug or driver exception: one line, no traceback
-        message = ("error", _one_line(error))
+        reply = ("error", one_line(error))
     try:
-        return pickle.dumps(message, pickle.HIGHEST_PROTOCOL)
+        return pickle.dumps(reply, pickle.HIGHEST_PROTOCOL)
     except MemoryError:
         return pickle.dumps(("memory", None))
     except Exception as error:  # noqa: BLE001 - the result or error would not pickle
         traceback.print_exc()
-        return pickle.dumps(("error", f"cannot send the result back: {_one_line(error)}"))
+        return pickle.dumps(("error", f"cannot send the result back: {one_line(error)}"))
 
 
 def _rebuild(payload: tuple[type[ShaderlabError], tuple[Any, ...], dict[str, Any]]) -> ShaderlabError:
@@ -123,7 +128,7 @@ def _timeout_failure(ended: fork.Ended, timeout: float) -> ChildFailure:
     return ChildFailure("timeout", f"exceeded the CPU-time limit of {timeout:.1f} s")
 
 
-def _outcome(ended: fork.Ended, timeout: float, memory_limit: int | None) -> Any:  # T | ChildFailure
+def outcome(ended: fork.Ended, timeout: float, memory_limit: int | None) -> Any:  # T | ChildFailure
     if ended.killed is not None:
         return _timeout_failure(ended, timeout)
     if ended.succeeded and ended.data:
@@ -163,14 +168,14 @@ def start_isolated(func: Callable[..., T], args: tuple[Any, ...], *, timeout: fl
     until then the child runs on, up to its limits."""
     limits = fork.Limits(timeout, memory_limit)
     if _forbidden is None:
-        child = fork.start(lambda: _message(func, args), limits)
+        child = fork.start(lambda: message(func, args), limits)
     else:
         child = _spawn(func, args, limits)
 
     def wait() -> T | ChildFailure:
         ended = fork.finish(child, watch_data=memory_limit is not None)
-        outcome: T | ChildFailure = _outcome(ended, timeout, memory_limit)
-        return outcome
+        result: T | ChildFailure = outcome(ended, timeout, memory_limit)
+        return result
     return wait
 
 
@@ -180,7 +185,7 @@ def _spawn(func: Callable[..., Any], args: tuple[Any, ...], limits: fork.Limits)
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
     command = [sys.executable, "-c", "from shaderlab.sandbox.job import spawned_main; spawned_main()",
                str(os.getpid()), str(write_fd)]
-    with fork._FORK_LOCK:  # no fork on another thread may copy write_fd
+    with fork.FORK_LOCK:  # no fork on another thread may copy write_fd
         process = subprocess.Popen(command, stdin=subprocess.PIPE, env=env, pass_fds=(write_fd,))
         os.close(write_fd)
     assert process.stdin is not None
@@ -198,5 +203,5 @@ def spawned_main() -> None:
     func, args, cpu_seconds, memory = pickle.load(sys.stdin.buffer)
     fork.apply_limits(fork.Limits(cpu_seconds, memory))
     with os.fdopen(write_fd, "wb") as pipe:
-        pipe.write(_message(func, args))
+        pipe.write(message(func, args))
     os._exit(0)

@@ -1,0 +1,176 @@
+"""How close is a small ``shaderlab check`` or ``grade`` to a plain moderngl process doing the same?
+
+Run: ``python benchmarks/bench_start.py [--repeat N] [--students N] [--no-grade] [--no-folder]``.
+Measures whole processes, in turns within each repeat (so that other work on the machine slows
+all alike), best and median of N:
+
+- ``python -m shaderlab check ONE.yaml``: a generated spec with one fragment case, against a plain
+  process that imports moderngl and numpy, makes an EGL context, links the same shader, draws the
+  one pixel, reads it back and compares it. Goal: at most 1.3 x the plain process. Both with this
+  environment's bytecode as it is, and with a warm bytecode cache (``PYTHONPYCACHEPREFIX`` in a
+  temporary folder), as after ``pip install``.
+- ``python -m shaderlab check shader_specs/`` (the shipped specs) as one process, and with
+  ``--examples 0``. Goal: at most 4 s.
+- ``python -m shaderlab grade shader_specs/assignment.yaml CLASS -j 2 --no-pictures`` on a
+  generated class (benchmarks/bench_grade.py's generator), seconds per part against the plain
+  one-case process. Goal: at most 1.0.
+
+The commands run with this interpreter's folder first on PATH, as an installed ``shaderlab``
+console script (or an activated environment) runs.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from bench_grade import PARTS, RUBRIC, make_class  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+SHIPPED = ROOT / "shader_specs"
+ONE_CASE_GOAL = 1.3
+FOLDER_GOAL_SECONDS = 4.0
+PART_GOAL = 1.0
+
+FRAGMENT = """#version 430
+flat in vec4 varyingColor;
+out vec4 fragColor;
+void main() { fragColor = varyingColor; }
+"""
+SPEC = """name: one case
+fragment: one.frag
+model: passthrough
+samples: 0
+cases:
+  - name: a color
+    varyingColor: [0.9, 0.5, 0.2, 0.5]
+"""
+# The same work without shaderlab: the context, the link, one point drawn, read back, compared.
+PLAIN = """import sys
+import moderngl
+import numpy as np
+
+ctx = moderngl.create_standalone_context(backend="egl", libgl="libGL.so.1", libegl="libEGL.so.1")
+vertex = '''#version 430
+in vec2 position; in vec4 color; flat out vec4 varyingColor;
+void main() { varyingColor = color; gl_Position = vec4(position, 0.0, 1.0); gl_PointSize = 1.0; }
+'''
+program = ctx.program(vertex_shader=vertex, fragment_shader=open(sys.argv[1]).read())
+target = ctx.framebuffer([ctx.renderbuffer((1, 1), components=4, dtype="f4")])
+target.use()
+case = np.array([[0.0, 0.0, 0.9, 0.5, 0.2, 0.5]], dtype="f4")
+vao = ctx.vertex_array(program, [(ctx.buffer(case.tobytes()), "2f 4f", "position", "color")])
+vao.render(moderngl.POINTS)
+pixel = np.frombuffer(target.read(components=4, dtype="f4"), dtype="f4")
+sys.exit(0 if np.allclose(pixel, case[0, 2:], atol=1e-6) else 1)
+"""
+
+
+def environment(pycache: Path | None = None) -> dict[str, str]:
+    env = {**os.environ, "PYTHONPATH": str(ROOT),
+           "PATH": os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")}
+    if pycache is not None:
+        env["PYTHONPYCACHEPREFIX"] = str(pycache)
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
+
+
+def timed(command: list[str], env: dict[str, str], ok: tuple[int, ...] = (0,)) -> float:
+    started = time.perf_counter()
+    done = subprocess.run(command, env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    seconds = time.perf_counter() - started
+    if done.returncode not in ok:
+        raise SystemExit(f"{' '.join(command)} exited {done.returncode}: {done.stderr.decode()[-500:]}")
+    return seconds
+
+
+def measure(commands: dict[str, tuple[list[str], dict[str, str], tuple[int, ...]]],
+            repeat: int) -> dict[str, list[float]]:
+    """Each command once per repeat, in turns."""
+    times: dict[str, list[float]] = {name: [] for name in commands}
+    for _ in range(repeat):
+        for name, (command, env, ok) in commands.items():
+            times[name].append(timed(command, env, ok))
+    return times
+
+
+def show(name: str, seconds: list[float]) -> None:
+    print(f"  {name:<40} best {min(seconds):6.3f} s   median {statistics.median(seconds):6.3f} s")
+
+
+def ratio_line(what: str, over: list[float], under: list[float], goal: float, scale: float = 1.0) -> None:
+    best = min(over) / scale / min(under)
+    median = statistics.median(over) / scale / statistics.median(under)
+    verdict = "meets" if best <= goal else "misses"
+    print(f"  {what:<40} best {best:5.2f}   median {median:5.2f}   (goal <= {goal}: {verdict})")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--students", type=int, default=6, help="the generated class's size (x 3 parts)")
+    parser.add_argument("--no-grade", action="store_true")
+    parser.add_argument("--no-folder", action="store_true")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as temp:
+        work = Path(temp)
+        (work / "one.frag").write_text(FRAGMENT)
+        (work / "one.yaml").write_text(SPEC)
+        (work / "plain.py").write_text(PLAIN)
+        cache = work / "pycache"
+        plain = [sys.executable, str(work / "plain.py"), str(work / "one.frag")]
+        check = [sys.executable, "-m", "shaderlab", "check", str(work / "one.yaml")]
+        timed(check, environment(cache))  # fills the bytecode cache
+        timed(plain, environment(cache))
+        print(f"one spec, one case ({os.cpu_count()} cores, {args.repeat} repeats, in turns; "
+              f"load average {os.getloadavg()[0]:.1f})")
+        one = measure({"plain": (plain, environment(), (0,)), "check": (check, environment(), (0,)),
+                       "plain, bytecode cache": (plain, environment(cache), (0,)),
+                       "check, bytecode cache": (check, environment(cache), (0,))}, args.repeat)
+        for name, seconds in one.items():
+            show(name, seconds)
+        ratio_line("check / plain", one["check"], one["plain"], ONE_CASE_GOAL)
+        ratio_line("check / plain, bytecode cache", one["check, bytecode cache"], one["plain, bytecode cache"],
+                   ONE_CASE_GOAL)
+        if not args.no_folder:
+            folder(args.repeat)
+        if not args.no_grade:
+            grade(work, args.students, args.repeat, plain)
+
+
+def folder(repeat: int) -> None:
+    count = len(list(SHIPPED.glob("*_*.yaml")))
+    print(f"the shipped specs folder ({count} specs) as one process")
+    command = [sys.executable, "-m", "shaderlab", "check", str(SHIPPED)]
+    times = measure({"check shader_specs/": (command, environment(), (0,)),
+                     "check shader_specs/ --examples 0": ([*command, "--examples", "0"], environment(), (0,))},
+                    max(1, repeat // 2))
+    for name, seconds in times.items():
+        show(name, seconds)
+        verdict = "meets" if min(seconds) <= FOLDER_GOAL_SECONDS else "misses"
+        print(f"  {'':<40} (goal <= {FOLDER_GOAL_SECONDS:.0f} s: {verdict})")
+
+
+def grade(work: Path, students: int, repeat: int, plain: list[str]) -> None:
+    make_class(work / "class", students)
+    parts = students * len(PARTS)
+    print(f"grade -j 2 of a generated class: {students} submissions x {len(PARTS)} parts")
+    command = [sys.executable, "-m", "shaderlab", "grade", str(RUBRIC), str(work / "class"), "--out",
+               str(work / "grades"), "--no-pictures", "-j", "2", "--format", "json"]
+    times = measure({"plain one-case process": (plain, environment(), (0,)),
+                     "grade -j 2": (command, environment(), (0,))}, max(1, repeat // 2))
+    show("plain one-case process", times["plain one-case process"])
+    show("grade -j 2, whole class", times["grade -j 2"])
+    print(f"  {'grade -j 2 per part':<40} best {min(times['grade -j 2']) / parts:6.3f} s")
+    ratio_line("grade per part / plain", times["grade -j 2"], times["plain one-case process"], PART_GOAL, parts)
+
+
+if __name__ == "__main__":
+    main()
