@@ -250,8 +250,8 @@ def test_reset_worker_leaves_the_context_as_a_fresh_one(gl_context: Any) -> None
     import numpy as np
 
     from shaderlab.execute import ShaderSource, run_fragment
-    from shaderlab.execute.job import reset_worker
     from shaderlab.execute.program import PROGRAMS
+    from shaderlab.execute.warm import reset_worker
     from shaderlab.glsl.stages import Stage
     from shaderlab.glsl.types import Variable, type_from_name
 

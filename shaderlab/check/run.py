@@ -244,17 +244,18 @@ def _start(func: Callable[[J], T], job: J, options: CheckOptions) -> Callable[[]
 
 
 def _outcome(run: Callable[[], object]) -> Any:  # T | RunFailure
-    from shaderlab.execute import DriverError
     from shaderlab.sandbox.job import ChildFailure
 
     try:
         outcome = run()
-    except DriverError as error:
-        return RunFailure("driver error", str(error))
     except SpecError:
         raise
     except ShaderlabError as error:
-        return RunFailure("execution error", str(error))
+        # Imported here, on a failure only: a parent whose GPU work runs on a worker never loads
+        # the runners otherwise (a DriverError from the worker has loaded its module already).
+        from shaderlab.execute.program import DriverError
+
+        return RunFailure("driver error" if isinstance(error, DriverError) else "execution error", str(error))
     if isinstance(outcome, ChildFailure):
         return RunFailure(outcome.reason, outcome.message)
     return outcome

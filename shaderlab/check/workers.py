@@ -9,8 +9,8 @@ from __future__ import annotations
 from shaderlab.sandbox.worker import Workers
 
 # Named, not imported: the worker imports them (shaderlab.execute, numpy, moderngl) itself.
-WARM_HOOK = "shaderlab.execute.job:warm_worker"
-RESET_HOOK = "shaderlab.execute.job:reset_worker"
+WARM_HOOK = "shaderlab.execute.warm:warm_worker"
+RESET_HOOK = "shaderlab.execute.warm:reset_worker"
 
 
 def gpu_workers(count: int = 1) -> Workers:

@@ -131,14 +131,24 @@ def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     return found, errors
 
 
+# What the check of a spec loads: imported before the GPU worker is forked, so that it shares them.
+CHECK_MODULES = ("shaderlab.check.run", "shaderlab.compile", "shaderlab.report.check_formats")
+
+
 def run(args: argparse.Namespace) -> int:
     from shaderlab.check.workers import gpu_workers
+    from shaderlab.sandbox.job import preload
 
-    # The GPU worker first, before the heavy imports: its own imports and EGL context overlap
-    # this process loading the specs and compiling the shaders (on the second core).
-    with gpu_workers() as workers:
-        workers.start()
+    # The GPU worker is forked after the imports, which it shares with this process (a fork
+    # copies them), and before the specs are loaded, the shaders compiled and the cases built,
+    # which its EGL context and the driver's start overlap on the second core.
+    preload(*CHECK_MODULES)
+    workers = gpu_workers()
+    workers.start()
+    try:
         return _run(args, workers)
+    finally:
+        workers.close(wait=False)  # the report is out: the command does not wait for the teardown
 
 
 def _run(args: argparse.Namespace, workers: Workers) -> int:

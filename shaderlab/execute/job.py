@@ -7,8 +7,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from shaderlab.execute.bind import StageBinding
-from shaderlab.execute.context import get_context, reset_state
-from shaderlab.execute.program import PROGRAMS
 from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.types import Variable
 
@@ -117,14 +115,3 @@ def render_job(job: RenderJob) -> ExecuteOutcome:
     outputs = {name: (image if name == CLIP_POSITIONS else image[y, x]) for name, image in images.items()}
     return ExecuteOutcome(outputs, (), (), ())
 
-
-def warm_worker() -> None:
-    """A GPU worker's start, before its first job: the context (EGL, the driver's threads)."""
-    get_context()
-
-
-def reset_worker() -> None:
-    """A GPU worker between jobs: one job's programs (and their uniform values) are released and
-    GL's state is reset, so that the next job sees what a fresh context would give it."""
-    PROGRAMS.clear()
-    reset_state()

@@ -6,7 +6,6 @@ import math
 import os
 from collections.abc import Callable, Sequence
 from typing import Any
-from xml.sax.saxutils import escape, quoteattr
 
 from shaderlab.compare.results import CaseFailure, PropertyResult, SpecResult
 
@@ -182,6 +181,9 @@ def _finite(value: object) -> object:
 
 
 def format_junit(results: Sequence[SpecResult], errors: Sequence[str] = ()) -> str:
+    # Here, not at the top: xml.sax.saxutils loads urllib, http and ssl (~20 ms of every check).
+    from xml.sax.saxutils import escape, quoteattr
+
     failures = sum(not r.passed for r in results)
     total = sum(r.seconds for r in results)
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',

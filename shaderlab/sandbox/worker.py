@@ -136,6 +136,20 @@ def _below(wanted: int, hard: int) -> int:
 
 # -- the parent's side -------------------------------------------------------------------------
 
+_unreaped: list[int] = []  # workers killed and not waited for (Worker.stop(wait=False))
+
+
+def reap_stopped() -> None:
+    """Reap the stopped workers that have ended since."""
+    for pid in list(_unreaped):
+        try:
+            found, _ = os.waitpid(pid, os.WNOHANG)
+        except ChildProcessError:
+            found = pid
+        if found:
+            _unreaped.remove(pid)
+
+
 class Worker:
     """One warm child and the pipes to it; not thread-safe (a Workers pool hands it out)."""
 
@@ -152,6 +166,7 @@ class Worker:
         """Fork the worker now (it warms up while this process goes on)."""
         if self.alive:
             return
+        reap_stopped()
         parent = os.getpid()
         with fork.FORK_LOCK:
             job_read, job_write = os.pipe()
@@ -174,12 +189,19 @@ class Worker:
             pass
         os._exit(fork.EXIT_FAILED)
 
-    def stop(self) -> None:
-        """End the worker (and its helpers) and reap it."""
+    def stop(self, wait: bool = True) -> None:
+        """End the worker (and its helpers) and reap it; with ``wait`` False, reap it later
+        (the kernel takes ~0.1 s to tear down a process that holds a GL context)."""
         if not self.alive:
             return
         fork.kill(self.pid)
-        self._forget()
+        if wait:
+            self._forget()
+            return
+        os.close(self._job_fd)
+        os.close(self._result_fd)
+        _unreaped.append(self.pid)
+        self.pid = 0
 
     def _forget(self) -> tuple[int, float]:
         os.close(self._job_fd)
@@ -335,9 +357,11 @@ class Workers:
     def pids(self) -> list[int]:
         return [worker.pid for worker in self._all if worker.alive]
 
-    def close(self) -> None:
+    def close(self, wait: bool = True) -> None:
+        """End every worker; ``wait`` False: without waiting for the kernel to tear them down
+        (a command about to exit: init reaps them), reaped by the next pool's start otherwise."""
         for worker in self._all:
-            worker.stop()
+            worker.stop(wait)
 
     def __enter__(self) -> Workers:
         return self
