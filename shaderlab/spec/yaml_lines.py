@@ -80,6 +80,29 @@ def _construct_sequence(loader: _Loader, node: yaml.SequenceNode) -> LineList:
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 
+# libyaml's parser, with the same resolvers and constructors (the same values and lines on every
+# shipped spec): ~2 ms a spec where the pure-Python one takes ~18. Its error messages are worded
+# otherwise, so a document it rejects is parsed again by _Loader, whose message is the one told.
+_FastLoader: type | None = None
+if getattr(yaml, "__with_libyaml__", False):
+    class _CLoader(yaml.CSafeLoader):
+        pass
+
+    _CLoader.yaml_implicit_resolvers = {first: list(resolvers) for first, resolvers
+                                        in _Loader.yaml_implicit_resolvers.items()}
+    _CLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+    _CLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
+    _FastLoader = _CLoader
+
+
+def _parse(text: str) -> Any:
+    if _FastLoader is not None:
+        try:
+            return yaml.load(text, Loader=_FastLoader)  # noqa: S506 - derives from CSafeLoader
+        except yaml.YAMLError:
+            pass  # told in the pure-Python parser's words, below
+    return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader derives from SafeLoader
+
 
 def load_yaml(path: Path) -> Any:
     """Parse ``path``; every failure is a SpecError naming the file and line."""
@@ -94,7 +117,7 @@ def load_yaml(path: Path) -> Any:
     except OSError as error:
         raise SpecError(f"cannot read: {error.strerror}", path=str(path)) from None
     try:
-        document = yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader derives from SafeLoader
+        document = _parse(text)
         _check_size(document)
         return document
     except SpecError as error:
