@@ -48,9 +48,15 @@ def make_class(folder: Path, count: int) -> None:
             (student / file_name).write_bytes(variants[(index * 7 + len(prefix)) % len(variants)].read_bytes())
 
 
+# This checkout's code, with this interpreter's folder first on PATH as an installed console
+# script (or an activated environment) has it: glslang is then found as shaderlab's users find it.
+ENV = {**os.environ, "PYTHONPATH": str(ROOT),
+       "PATH": os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")}
+
+
 def timed(command: list[str]) -> float:
     started = time.perf_counter()
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT)
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT, env=ENV)
     return time.perf_counter() - started
 
 
@@ -61,7 +67,7 @@ def check_one_by_one(folder: Path, count: int) -> float:
             # exit 1 (a wrong shader) is a normal outcome here
             subprocess.run([*SHADERLAB, "check", str(ROOT / "shader_specs" / spec),
                             "--shader", f"{stage}={student / file_name}"], check=False,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT)
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT, env=ENV)
     return time.perf_counter() - started
 
 

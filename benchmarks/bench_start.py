@@ -73,8 +73,8 @@ sys.exit(0 if np.allclose(pixel, case[0, 2:], atol=1e-6) else 1)
 """
 
 
-def environment(pycache: Path | None = None) -> dict[str, str]:
-    env = {**os.environ, "PYTHONPATH": str(ROOT),
+def environment(pycache: Path | None = None, root: Path = ROOT) -> dict[str, str]:
+    env = {**os.environ, "PYTHONPATH": str(root),
            "PATH": os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")}
     if pycache is not None:
         env["PYTHONPYCACHEPREFIX"] = str(pycache)
@@ -118,6 +118,8 @@ def main() -> None:
     parser.add_argument("--students", type=int, default=6, help="the generated class's size (x 3 parts)")
     parser.add_argument("--no-grade", action="store_true")
     parser.add_argument("--no-folder", action="store_true")
+    parser.add_argument("--against", type=Path, default=None, metavar="CHECKOUT",
+                        help="also time another checkout's check of the one-case spec, in the same turns")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as temp:
         work = Path(temp)
@@ -131,14 +133,20 @@ def main() -> None:
         timed(plain, environment(cache))
         print(f"one spec, one case ({os.cpu_count()} cores, {args.repeat} repeats, in turns; "
               f"load average {os.getloadavg()[0]:.1f})")
-        one = measure({"plain": (plain, environment(), (0,)), "check": (check, environment(), (0,)),
-                       "plain, bytecode cache": (plain, environment(cache), (0,)),
-                       "check, bytecode cache": (check, environment(cache), (0,))}, args.repeat)
+        commands = {"plain": (plain, environment(), (0,)), "check": (check, environment(), (0,)),
+                    "plain, bytecode cache": (plain, environment(cache), (0,)),
+                    "check, bytecode cache": (check, environment(cache), (0,))}
+        if args.against is not None:
+            commands[f"check of {args.against}"] = (check, environment(root=args.against.resolve()), (0,))
+        one = measure(commands, args.repeat)
         for name, seconds in one.items():
             show(name, seconds)
         ratio_line("check / plain", one["check"], one["plain"], ONE_CASE_GOAL)
         ratio_line("check / plain, bytecode cache", one["check, bytecode cache"], one["plain, bytecode cache"],
                    ONE_CASE_GOAL)
+        if args.against is not None:
+            ratio_line(f"check of {args.against} / plain", one[f"check of {args.against}"], one["plain"],
+                       ONE_CASE_GOAL)
         if not args.no_folder:
             folder(args.repeat)
         if not args.no_grade:
@@ -146,8 +154,7 @@ def main() -> None:
 
 
 def folder(repeat: int) -> None:
-    count = len(list(SHIPPED.glob("*_*.yaml")))
-    print(f"the shipped specs folder ({count} specs) as one process")
+    print("the shipped specs folder as one process")
     command = [sys.executable, "-m", "shaderlab", "check", str(SHIPPED)]
     times = measure({"check shader_specs/": (command, environment(), (0,)),
                      "check shader_specs/ --examples 0": ([*command, "--examples", "0"], environment(), (0,))},
