@@ -11,6 +11,8 @@ all alike), best and median of N:
   temporary folder), as after ``pip install``.
 - ``python -m shaderlab check shader_specs/`` (the shipped specs) as one process, and with
   ``--examples 0``. Goal: at most 4 s.
+- ``check_spec`` in this process, specs one after another (``--examples 0``): with the GPU jobs
+  on one warm worker, against a child per spec (the worker's share of the figures above).
 - ``python -m shaderlab grade shader_specs/assignment.yaml CLASS -j 2 --no-pictures`` on a
   generated class (benchmarks/bench_grade.py's generator), seconds per part against the plain
   one-case process. Goal: at most 1.0.
@@ -147,10 +149,41 @@ def main() -> None:
         if args.against is not None:
             ratio_line(f"check of {args.against} / plain", one[f"check of {args.against}"], one["plain"],
                        ONE_CASE_GOAL)
+        gpu_jobs(work / "one.yaml", args.repeat)
         if not args.no_folder:
             folder(args.repeat)
         if not args.no_grade:
             grade(work, args.students, args.repeat, plain)
+
+
+def gpu_jobs(one: Path, repeat: int) -> None:
+    """Each spec checked in turns on the worker and in a child of its own, wall time per spec."""
+    sys.path.insert(0, str(ROOT))
+    from shaderlab.check.run import CheckOptions, check_spec
+    from shaderlab.check.workers import gpu_workers
+    from shaderlab.compile import find_compiler
+    from shaderlab.sandbox.job import preload
+
+    preload("shaderlab.check.run")
+    compiler = find_compiler()
+    specs = [one, SHIPPED / "phong_fragment.yaml", SHIPPED / "gouraud_vertex.yaml"]
+    times: dict[str, list[float]] = {"worker": [], "child per spec": []}
+    with gpu_workers() as workers:
+        workers.start()
+        check_spec(one, options=CheckOptions(examples=0, workers=workers), compiler=compiler)  # warm
+        for _ in range(repeat):
+            for spec in specs:
+                for name, options in (("worker", CheckOptions(examples=0, workers=workers)),
+                                      ("child per spec", CheckOptions(examples=0))):
+                    started = time.perf_counter()
+                    if not check_spec(spec, options=options, compiler=compiler).passed:
+                        raise SystemExit(f"{spec} failed")
+                    times[name].append(time.perf_counter() - started)
+    print(f"check_spec in this process, {len(specs)} specs in turns, --examples 0, seconds per spec")
+    for name, seconds in times.items():
+        show(name, seconds)
+    print(f"  {'worker / child per spec':<40} median "
+          f"{statistics.median(times['worker']) / statistics.median(times['child per spec']):5.2f}")
 
 
 def folder(repeat: int) -> None:
