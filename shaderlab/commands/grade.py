@@ -66,8 +66,9 @@ class ProgressBar:
 
 
 def run(args: argparse.Namespace) -> int:
+    from shaderlab.check.workers import gpu_workers
     from shaderlab.grade import GradeOptions, find_submissions, grade_class, load_rubric
-    from shaderlab.grade.runner import GradingInterrupted
+    from shaderlab.grade.runner import GradingInterrupted, preload_children
     from shaderlab.grade.submissions import hidden_folders
     from shaderlab.lint.config import config_for
 
@@ -103,10 +104,14 @@ def run(args: argparse.Namespace) -> int:
         args.jobs = cores
     prepare(args.out)
     bar = ProgressBar(sys.stderr) if args.format == "text" and sys.stderr.isatty() else None
+    preload_children()
+    # -j warm workers, forked from this thread, grade the parts and draw the pictures.
+    workers = gpu_workers(args.jobs)
+    workers.start()
     try:
-        results = grade_class(rubric, submissions, GradeOptions(timeout=args.timeout), args.jobs, bar,
-                              lambda r: write_student(rubric, r, args.out / r.slug, not args.no_pictures,
-                                                      args.timeout))
+        results = grade_class(rubric, submissions, GradeOptions(timeout=args.timeout, workers=workers), args.jobs,
+                              bar, lambda r: write_student(rubric, r, args.out / r.slug, not args.no_pictures,
+                                                           args.timeout, workers))
     except GradingInterrupted as stopped:
         if bar is not None:
             bar.close()
@@ -114,6 +119,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"shaderlab: interrupted: {len(stopped.results)} of {len(submissions)} submissions graded; "
               f"their scores are in {args.out}/summary.csv", file=sys.stderr)
         return EXIT_INTERRUPTED
+    finally:
+        workers.close(wait=False)
     if bar is not None:
         bar.close()
     write_class(rubric, results, args.out)

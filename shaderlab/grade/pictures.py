@@ -8,6 +8,7 @@ from pathlib import Path
 from shaderlab.glsl.stages import Stage
 from shaderlab.grade.rubric import Part, Rubric
 from shaderlab.grade.runner import PartResult
+from shaderlab.sandbox.worker import Workers
 
 # Failures after which a picture would only repeat them (or run away again).
 NO_PICTURE_REASONS = ("missing file", "timeout", "crashed", "memory", "compile error", "link error",
@@ -34,7 +35,7 @@ def wanted(part: Part, result: PartResult) -> bool:
 
 
 def part_pictures(rubric: Rubric, part: Part, result: PartResult, folder: Path, index: int,
-                  timeout: float | None = None) -> PartPictures:
+                  timeout: float | None = None, workers: Workers | None = None) -> PartPictures:
     """Render and write the PNGs under ``folder``/images; a failure is a message, never an error."""
     from shaderlab.errors import ShaderlabError
     from shaderlab.report.pictures import (
@@ -51,7 +52,8 @@ def part_pictures(rubric: Rubric, part: Part, result: PartResult, folder: Path, 
                      solution={stage: str(path) for stage, path in part.solution.items()})
     limits = {} if rubric.memory_limit is None else {"memory_limit": rubric.memory_limit}
     try:
-        outcome = run_isolated(render_pictures, (job,), timeout=timeout or part.timeout, **limits)
+        run = run_isolated if workers is None else workers.run
+        outcome = run(render_pictures, (job,), timeout=timeout or part.timeout, **limits)
     except ShaderlabError as error:
         return PartPictures(part.name, (), f"no picture: {error}")  # with its file and hint
     if isinstance(outcome, ChildFailure):

@@ -12,12 +12,14 @@ from shaderlab.grade.pictures import PartPictures, part_pictures, wanted
 from shaderlab.grade.rubric import Rubric
 from shaderlab.grade.runner import SubmissionResult
 from shaderlab.grade.submissions import CLASS_FILES
+from shaderlab.sandbox.worker import Workers
 
 
 def write_student(rubric: Rubric, result: SubmissionResult, folder: Path, pictures: bool,
-                  timeout: float | None = None) -> None:
+                  timeout: float | None = None, workers: Workers | None = None) -> None:
     """A picture that cannot be drawn is the instructor's to fix: a warning on stderr, and the
-    student's report simply has none."""
+    student's report simply has none. ``workers``: the warm workers that draw the pictures
+    (None: a child per picture)."""
     from shaderlab.grade.html import student_report
 
     folder.mkdir(parents=True, exist_ok=True)
@@ -27,7 +29,7 @@ def write_student(rubric: Rubric, result: SubmissionResult, folder: Path, pictur
     if pictures:
         for index, (part, graded) in enumerate(zip(rubric.parts, result.parts)):
             if wanted(part, graded):
-                drawn.append(part_pictures(rubric, part, graded, folder, index, timeout))
+                drawn.append(part_pictures(rubric, part, graded, folder, index, timeout, workers))
                 if drawn[-1].problem:
                     print(f"shaderlab: warning: {result.student}: {part.name}: {drawn[-1].problem}", file=sys.stderr)
     (folder / "report.html").write_text(student_report(rubric, result, drawn), encoding="utf-8")
