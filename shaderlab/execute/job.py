@@ -114,4 +114,3 @@ def render_job(job: RenderJob) -> ExecuteOutcome:
     x, y = job.probes[:, 0], job.probes[:, 1]
     outputs = {name: (image if name == CLIP_POSITIONS else image[y, x]) for name, image in images.items()}
     return ExecuteOutcome(outputs, (), (), ())
-
