@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -30,6 +30,7 @@ from shaderlab.glsl.linker_objects import Declarations
 from shaderlab.glsl.source import read_source
 from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.types import Variable
+from shaderlab.sandbox.worker import Workers
 from shaderlab.spec import Spec, load_spec
 from shaderlab.spec.cases import CaseTable, build_cases, uniform_values
 
@@ -45,6 +46,8 @@ class CheckOptions:
     isolate: bool = True  # False runs in-process (tests, benchmarks)
     examples: int | None = None  # Hypothesis examples per property; None: the spec's; 0: no properties
     profile: str | None = None  # Hypothesis profile (shaderlab.properties.profiles); None: the default
+    # Warm GPU workers (shaderlab.check.workers) that run the GPU jobs; None: a child per job.
+    workers: Workers | None = field(default=None, compare=False)
 
 
 def with_overrides(spec: Spec, overrides: Mapping[Stage, Path]) -> Spec:
@@ -228,28 +231,31 @@ def _execute(func: Callable[[J], T], job: J, options: CheckOptions) -> T | RunFa
 
 
 def _start(func: Callable[[J], T], job: J, options: CheckOptions) -> Callable[[], T | RunFailure]:
-    """_execute in two steps: the child starts now, the returned call waits for its outcome."""
+    """_execute in two steps: the job starts now (a child of its own, or on a warm worker of
+    ``options.workers``), the returned call waits for its outcome."""
     if not options.isolate:
         return lambda: _outcome(lambda: func(job))
     from shaderlab.sandbox.job import start_isolated
 
     kwargs = {} if options.memory_limit is None else {"memory_limit": options.memory_limit}
-    wait = start_isolated(func, (job,), timeout=options.timeout, **kwargs)
+    start = start_isolated if options.workers is None else options.workers.submit
+    wait = start(func, (job,), timeout=options.timeout, **kwargs)
     return lambda: _outcome(wait)
 
 
 def _outcome(run: Callable[[], object]) -> Any:  # T | RunFailure
-    from shaderlab.execute import DriverError
     from shaderlab.sandbox.job import ChildFailure
 
     try:
         outcome = run()
-    except DriverError as error:
-        return RunFailure("driver error", str(error))
     except SpecError:
         raise
     except ShaderlabError as error:
-        return RunFailure("execution error", str(error))
+        # Imported here, on a failure only: a parent whose GPU work runs on a worker never loads
+        # the runners otherwise (a DriverError from the worker has loaded its module already).
+        from shaderlab.execute.program import DriverError
+
+        return RunFailure("driver error" if isinstance(error, DriverError) else "execution error", str(error))
     if isinstance(outcome, ChildFailure):
         return RunFailure(outcome.reason, outcome.message)
     return outcome

@@ -15,8 +15,7 @@ from shaderlab.errors import (
 )
 from shaderlab.glsl.stages import Stage, parse_stage_name
 from shaderlab.sandbox.fork import cpu_seconds
-from shaderlab.spec.loader import looks_like_spec
-from shaderlab.spec.yaml_lines import MAX_SPEC_BYTES
+from shaderlab.sandbox.worker import Workers
 
 HELP = "run shaders for real and compare their outputs with the NumPy lighting reference"
 SPEC_SUFFIXES = (".yaml", ".yml")
@@ -101,6 +100,9 @@ def collect_specs(arguments: list[str]) -> tuple[list[Path], list[str]]:
 def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     """The specs under ``folder``; a file that cannot be read is an error of its own (the other
     specs still run)."""
+    from shaderlab.spec.loader import looks_like_spec
+    from shaderlab.spec.yaml_lines import MAX_SPEC_BYTES
+
     found: list[Path] = []
     errors: list[str] = []
     for path in sorted(folder.rglob("*")):
@@ -129,7 +131,27 @@ def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     return found, errors
 
 
+# What the check of a spec loads: imported before the GPU worker is forked, so that it shares them.
+CHECK_MODULES = ("shaderlab.check.run", "shaderlab.compile", "shaderlab.report.check_formats")
+
+
 def run(args: argparse.Namespace) -> int:
+    from shaderlab.check.workers import gpu_workers
+    from shaderlab.sandbox.job import preload
+
+    # The GPU worker is forked after the imports, which it shares with this process (a fork
+    # copies them), and before the specs are loaded, the shaders compiled and the cases built,
+    # which its EGL context and the driver's start overlap on the second core.
+    preload(*CHECK_MODULES)
+    workers = gpu_workers()
+    workers.start()
+    try:
+        return _run(args, workers)
+    finally:
+        workers.close(wait=False)  # the report is out: the command does not wait for the teardown
+
+
+def _run(args: argparse.Namespace, workers: Workers) -> int:
     from shaderlab.check.run import CheckOptions, check_spec
     from shaderlab.compile import find_compiler
     from shaderlab.report.check_formats import CHECK_FORMATS
@@ -148,7 +170,7 @@ def run(args: argparse.Namespace) -> int:
 
         check_profile(args.profile)
     options = CheckOptions(samples=args.samples, seed=args.seed, timeout=args.timeout,
-                           examples=args.examples, profile=args.profile)
+                           examples=args.examples, profile=args.profile, workers=workers)
     results = []
     for spec in specs:
         try:

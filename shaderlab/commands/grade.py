@@ -66,8 +66,9 @@ class ProgressBar:
 
 
 def run(args: argparse.Namespace) -> int:
+    from shaderlab.check.workers import gpu_workers
     from shaderlab.grade import GradeOptions, find_submissions, grade_class, load_rubric
-    from shaderlab.grade.runner import GradingInterrupted
+    from shaderlab.grade.runner import GradingInterrupted, preload_children
     from shaderlab.grade.submissions import hidden_folders
     from shaderlab.lint.config import config_for
 
@@ -103,10 +104,14 @@ def run(args: argparse.Namespace) -> int:
         args.jobs = cores
     prepare(args.out)
     bar = ProgressBar(sys.stderr) if args.format == "text" and sys.stderr.isatty() else None
+    preload_children()
+    # -j warm workers, forked from this thread, grade the parts and draw the pictures.
+    workers = gpu_workers(args.jobs)
+    workers.start()
     try:
-        results = grade_class(rubric, submissions, GradeOptions(timeout=args.timeout), args.jobs, bar,
-                              lambda r: write_student(rubric, r, args.out / r.slug, not args.no_pictures,
-                                                      args.timeout))
+        results = grade_class(rubric, submissions, GradeOptions(timeout=args.timeout, workers=workers), args.jobs,
+                              bar, lambda r: write_student(rubric, r, args.out / r.slug, not args.no_pictures,
+                                                           args.timeout, workers))
     except GradingInterrupted as stopped:
         if bar is not None:
             bar.close()
@@ -114,6 +119,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"shaderlab: interrupted: {len(stopped.results)} of {len(submissions)} submissions graded; "
               f"their scores are in {args.out}/summary.csv", file=sys.stderr)
         return EXIT_INTERRUPTED
+    finally:
+        workers.close(wait=False)
     if bar is not None:
         bar.close()
     write_class(rubric, results, args.out)
@@ -159,6 +166,7 @@ def _summary(args: argparse.Namespace, rubric, results) -> None:  # type: ignore
 
 def _gradescope(args: argparse.Namespace, rubric) -> int:  # type: ignore[no-untyped-def]
     """Gradescope runs one container per submission: this process grades exactly that one."""
+    from shaderlab.check.workers import gpu_workers
     from shaderlab.grade import GradeOptions, find_submissions, grade_submission
     from shaderlab.grade.outputs import instructor_text, write_results_json
     from shaderlab.grade.runner import preload_children
@@ -167,7 +175,9 @@ def _gradescope(args: argparse.Namespace, rubric) -> int:  # type: ignore[no-unt
     folder = (args.submissions[0] if args.submissions else None) or root / "submission"
     submission = find_submissions(folder, rubric, single=True)[0]
     preload_children()
-    result = grade_submission(rubric, submission, GradeOptions(timeout=args.timeout))
+    with gpu_workers() as workers:  # one GL context for all the parts
+        workers.start()
+        result = grade_submission(rubric, submission, GradeOptions(timeout=args.timeout, workers=workers))
     target = (args.out or root / "results") / "results.json"
     try:
         write_results_json(target, rubric, result)
