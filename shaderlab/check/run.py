@@ -13,12 +13,12 @@ from shaderlab.compare.expect import Expectations, expectations, model_quantitie
 from shaderlab.compare.results import FAILED, PropertyResult, SpecResult
 from shaderlab.compare.verdict import compare_outputs, result_of, spec_result
 from shaderlab.compile import (
+    Compiled,
     CompileFailed,
     Compiler,
-    compile_shaders,
+    compile_for_check,
     declare,
     find_compiler,
-    reflect,
 )
 from shaderlab.compile.project import gl_source, project_options
 from shaderlab.diagnostics import Diagnostic, Severity
@@ -29,7 +29,7 @@ from shaderlab.execute.passthrough import fragment_inputs
 from shaderlab.glsl.linker_objects import Declarations
 from shaderlab.glsl.source import read_source
 from shaderlab.glsl.stages import Stage
-from shaderlab.glsl.types import Variable
+from shaderlab.glsl.types import Reflection, Variable
 from shaderlab.spec import Spec, load_spec
 from shaderlab.spec.cases import CaseTable, build_cases, uniform_values
 
@@ -75,16 +75,12 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
         return _check_linked_program(spec, options, compiler)
     stage, path = next(iter(spec.shaders.items()))
     compile_options = project_options(spec.path, [path])
-    compiled = compile_shaders(compiler, [(stage, path)], compile_options)[path]
-    failure = _compile_failure(spec, compiled)
-    if failure is not None:
-        return failure
-    try:
-        active = reflect(compiler, [(stage, path)], compile_options)
-    except CompileFailed as error:
-        return spec_result(spec, status=FAILED, reason="compile error", message=str(error),
-                     diagnostics=tuple(error.diagnostics))
-    declared = declare(compiler, stage, path, compile_options)
+    once = compile_for_check(compiler, [(stage, path)], compile_options)
+    compiled = list(once.diagnostics[path])
+    active = _reflection(spec, once, "compile error")
+    if isinstance(active, SpecResult):
+        return active
+    declared = declare(compiler, stage, path, compile_options)  # the AST compile_for_check made
     table = build_cases(spec, options.samples, options.seed)
     # glslang reflects no inputs for a lone fragment shader: static use from its AST says which count.
     used_inputs = declared.used_inputs()
@@ -193,19 +189,28 @@ def _check_linked_program(spec: Spec, options: CheckOptions, compiler: Compiler)
 
     files = [(Stage.VERTEX, spec.shaders[Stage.VERTEX]), (Stage.FRAGMENT, spec.shaders[Stage.FRAGMENT])]
     compile_options = project_options(spec.path, [path for _, path in files])
-    compiled = [d for diagnostics in compile_shaders(compiler, files, compile_options).values()
-                for d in diagnostics]
-    failure = _compile_failure(spec, compiled)
-    if failure is not None:
-        return failure
-    try:
-        reflect(compiler, files, compile_options)
-    except CompileFailed as error:
-        return spec_result(spec, status=FAILED, reason="link error", message=str(error),
-                     diagnostics=tuple(error.diagnostics))
+    once = compile_for_check(compiler, files, compile_options)
+    compiled = [d for diagnostics in once.diagnostics.values() for d in diagnostics]
+    linked = _reflection(spec, once, "link error")
+    if isinstance(linked, SpecResult):
+        return linked
     result = check_program(spec, compiler, lambda func, job: _execute(func, job, options),
                            compile_options)
     return replace(result, diagnostics=(*compiled, *result.diagnostics))
+
+
+def _reflection(spec: Spec, compiled: Compiled, link_reason: str) -> Reflection | SpecResult:
+    """The program's reflection, or the spec's FAILED result: a file's compile error first, then
+    what linking reports (``link_reason``)."""
+    failure = _compile_failure(spec, [d for found in compiled.diagnostics.values() for d in found])
+    if failure is not None:
+        return failure
+    error = compiled.reflection
+    if isinstance(error, CompileFailed):
+        return spec_result(spec, status=FAILED, reason=link_reason, message=str(error),
+                           diagnostics=tuple(error.diagnostics))
+    assert error is not None  # None only where a file has a compile error
+    return error
 
 
 def _compile_failure(spec: Spec, diagnostics: Sequence[Diagnostic]) -> SpecResult | None:

@@ -7,6 +7,7 @@ from __future__ import annotations
 from shaderlab.compile.api import (
     ast_texts,
     check_shaders,
+    compile_for_check,
     compile_shaders,
     declare,
     glslang_version,
@@ -20,6 +21,7 @@ from shaderlab.compile.discovery import (
     Compiler,
     find_compiler,
 )
+from shaderlab.compile.memo import Compiled
 from shaderlab.compile.messages import (
     GLSLANG_CODES,
     CompileFailed,
@@ -27,6 +29,6 @@ from shaderlab.compile.messages import (
     parse_output,
 )
 
-__all__ = ["BACKEND_VAR", "ENV_VAR", "GLSLANG_CODES", "INSTALL_HINT", "CompileFailed", "Compiler", "Program",
-           "ast_texts", "check_shaders", "compile_shaders", "declare", "find_compiler", "glslang_version",
-           "link_programs", "parse_output", "reflect"]
+__all__ = ["BACKEND_VAR", "ENV_VAR", "GLSLANG_CODES", "INSTALL_HINT", "CompileFailed", "Compiled", "Compiler",
+           "Program", "ast_texts", "check_shaders", "compile_for_check", "compile_shaders", "declare",
+           "find_compiler", "glslang_version", "link_programs", "parse_output", "reflect"]

@@ -6,14 +6,16 @@ shaderlab.compile.messages.
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from shaderlab.compile import memo
 from shaderlab.compile.discovery import Compiler
-from shaderlab.compile.messages import Program
+from shaderlab.compile.memo import Compiled
+from shaderlab.compile.messages import CompileFailed, Program
 from shaderlab.compile.options import Options, needs_options
-from shaderlab.diagnostics import Diagnostic
+from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.stages import Stage
 
 if TYPE_CHECKING:
@@ -68,9 +70,10 @@ def check_shaders(
 
 def ast_texts(compiler: Compiler, files: Program, options: Options | None = None) -> dict[Path, str]:
     """Each file's ``glslangValidator -i`` output (messages, then the typed AST), compiled on
-    its own. In-process the latest check_shaders already made them (see shaderlab.compile.inprocess)."""
-    plain = [f for f in files if not needs_options([f[1]], options)]
-    texts: dict[Path, str] = {}
+    its own. A compile_for_check of the same files, or in-process the latest check_shaders, made
+    them already (shaderlab.compile.memo, shaderlab.compile.inprocess)."""
+    texts = memo.ast_texts(compiler, files, options)
+    plain = [f for f in files if f[1] not in texts and not needs_options([f[1]], options)]
     if compiler.library and plain:
         from shaderlab.compile.inprocess import ast_texts as in_process
 
@@ -102,6 +105,62 @@ def reflect(compiler: Compiler, shaders: Sequence[tuple[Stage, Path]],
     from shaderlab.compile.process import reflect_with_process
 
     return reflect_with_process(compiler, shaders, options)
+
+
+def compile_for_check(compiler: Compiler, files: Program, options: Options | None = None) -> Compiled:
+    """Everything check needs of a spec's files, one stage or a program's stages linked:
+    compile_shaders' diagnostics, reflect's answer and the files' ``-i`` texts (see
+    memo.Compiled), made once per process for the same files (shaderlab.compile.memo).
+
+    In-process that is one forked child (inprocess.compile_once_in_process). The process
+    backend (no library, options, an ``#include``) and a run that cannot fork now make the
+    separate calls, as check did before; a crash goes to the processes, which report it."""
+    key = memo.program_key(compiler, files, options)
+    found = None if key is None else memo.PROGRAMS.get(key)
+    if found is not None:
+        return found
+    compiled = _compile_for_check(compiler, files, options)
+    if key is not None:
+        memo.remember(key, compiled)
+    return compiled
+
+
+def _compile_for_check(compiler: Compiler, files: Program, options: Options | None) -> Compiled:
+    if not compiler.library or needs_options([path for _, path in files], options):
+        return _separately(compiler, files, options)
+    from shaderlab.compile.inprocess import compile_once_in_process
+    from shaderlab.compile.libglslang import can_fork
+
+    if not can_fork():
+        return _separately(compiler, files, options)
+    once = compile_once_in_process(compiler, files)
+    if once is None:  # a crash, a limit or an unreadable file: glslangValidator says which
+        return _separately(compiler._replace(library=None), files, options)
+    diagnostics, texts, reflection = once
+    if _has_error(diagnostics):
+        reflection = None  # as check, which links only what compiles
+    elif reflection is None:  # the library cannot vouch for this program (see inprocess)
+        from shaderlab.compile.process import reflect_with_process
+
+        reflection = _reflected(lambda: reflect_with_process(compiler, files, options))
+    return Compiled({path: tuple(found) for path, found in diagnostics.items()}, reflection, texts)
+
+
+def _separately(compiler: Compiler, files: Program, options: Options | None) -> Compiled:
+    diagnostics = compile_shaders(compiler, files, options)
+    reflection = None if _has_error(diagnostics) else _reflected(lambda: reflect(compiler, files, options))
+    return Compiled({path: tuple(found) for path, found in diagnostics.items()}, reflection, {})
+
+
+def _reflected(call: Callable[[], Reflection]) -> Reflection | CompileFailed:
+    try:
+        return call()
+    except CompileFailed as error:
+        return error
+
+
+def _has_error(diagnostics: Mapping[Path, Sequence[Diagnostic]]) -> bool:
+    return any(d.severity is Severity.ERROR for found in diagnostics.values() for d in found)
 
 
 def declare(compiler: Compiler, stage: Stage, path: Path, options: Options | None = None) -> Declarations:

@@ -118,13 +118,17 @@ def check_in_process(
 def _messages(log: str, stage: Stage, source: bytes, keep: bool = True) -> str:
     """The messages of an ``-i`` log; its whole text is kept for ast_texts (``keep``: a log made
     without ``-i``, as reflection's, has no AST and must not replace one)."""
-    # As glslangValidator prints it and shaderlab.glsl.ast.split_files reads it back: line by line.
     if keep:
-        _ASTS[(stage, source)] = "\n".join((log + "\n").splitlines())
+        _ASTS[(stage, source)] = _ast_text(log)
     if log.startswith(AST_START):
         return ""
     at = log.find("\n" + AST_START)
     return log if at < 0 else log[:at + 1]
+
+
+def _ast_text(log: str) -> str:
+    # As glslangValidator prints it and shaderlab.glsl.ast.split_files reads it back: line by line.
+    return "\n".join((log + "\n").splitlines())
 
 
 def _check_with_processes(compiler: Compiler, singles: Program, programs: Sequence[Program]) -> Checked:
@@ -272,11 +276,31 @@ def reflect_in_process(compiler: Compiler, shaders: Program) -> Reflection | Non
     writes to fd 1); None where the process backend must answer: an unreadable file, a crash, a
     program the library cannot vouch for (see _program_diagnostics). Raises CompileFailed as the
     process backend does when the shaders do not compile or link."""
+    once = compile_once_in_process(compiler, shaders)
+    reflection = None if once is None else once[2]
+    if isinstance(reflection, CompileFailed):
+        raise reflection
+    return reflection
+
+
+# check_in_process's diagnostics of each file compiled on its own, each file's -i text, and
+# reflect_in_process's answer (None: the library cannot vouch for the program).
+Once = tuple[Checked, dict[Path, str], "Reflection | CompileFailed | None"]
+
+
+def compile_once_in_process(compiler: Compiler, files: Program) -> Once | None:
+    """Everything check needs of ``files`` (one program) from ONE forked child, instead of a
+    child for check_in_process and another for reflect_in_process: Glslang.reflection compiles
+    each file with ShCompile and ``-i`` besides linking, the very call check_in_process makes for
+    a file on its own, so those logs are the singles' messages and ASTs; the link log and the
+    dump serve the reflection only, as in reflect_in_process. None where the library cannot
+    answer: no fork possible now (libglslang.can_fork; the dump writes to fd 1), an unreadable
+    file, a crash or a limit (the process backend reports those)."""
     from shaderlab.compile.reflection import read_reflection
 
     assert compiler.library is not None
     try:
-        sources = tuple((stage, path.read_bytes()) for stage, path in shaders)
+        sources = tuple((stage, path.read_bytes()) for stage, path in files)
     except OSError:
         return None
     glslang = load(compiler.library)
@@ -285,12 +309,19 @@ def reflect_in_process(compiler: Compiler, shaders: Program) -> Reflection | Non
     if raw is None:
         return None
     logs, dump = raw
-    diagnostics = _program_diagnostics(shaders, sources, logs, keep=False)  # no -i: no AST to keep
-    if diagnostics is None:
-        return None
-    if any(d.severity is Severity.ERROR for d in diagnostics) or not logs[1][0]:
-        raise CompileFailed(without_link_cascade(diagnostics) or [_unlinked(shaders)])
-    return read_reflection(dump, shaders)[1]
+    diagnostics: Checked = {path: [] for _, path in files}
+    texts: dict[Path, str] = {}
+    for (stage, path), (_, source), (_, log) in zip(files, sources, logs[0]):
+        messages = _messages(log, stage, source, keep=False)
+        diagnostics[path].extend(parse_output(messages, {str(path): path}, {path: stage}, linked=False))
+        texts[path] = _ast_text(log)
+    linked = _program_diagnostics(files, sources, logs, keep=False)
+    reflection: Reflection | CompileFailed | None = None
+    if linked is not None and (any(d.severity is Severity.ERROR for d in linked) or not logs[1][0]):
+        reflection = CompileFailed(without_link_cascade(linked) or [_unlinked(files)])
+    elif linked is not None:
+        reflection = read_reflection(dump, files)[1]
+    return diagnostics, texts, reflection
 
 
 def _unlinked(shaders: Program) -> Diagnostic:

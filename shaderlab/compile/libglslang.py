@@ -324,7 +324,7 @@ def isolated(compute: Callable[[], T], require_fork: bool = False) -> T | None:
     Without fork, or with other threads running (forking them is unsafe), it runs here, or with
     ``require_fork`` it does not run at all (None: the caller asks the processes instead).
     """
-    if require_fork and not _can_fork():
+    if require_fork and not can_fork():
         return None
     return isolated_each([compute])[0]
 
@@ -335,10 +335,12 @@ def isolated_each(computes: Sequence[Callable[[], T]]) -> list[T | None]:
     Without fork, with other threads running, or in such a child already, they run here one
     after the other."""
     wait_for_background()
-    if not _can_fork():
+    if not can_fork():
         return [compute() for compute in computes]
     return batch.isolated_each(computes)
 
 
-def _can_fork() -> bool:
+def can_fork() -> bool:
+    """Whether ``isolated`` can fork now: not while other threads run, nor in a child of
+    isolated_each."""
     return hasattr(os, "fork") and threading.active_count() == 1 and not batch.siblings()

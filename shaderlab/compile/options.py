@@ -19,9 +19,13 @@ _INCLUDE = re.compile(rb"^[ \t]*#[ \t]*include\b", re.MULTILINE)
 
 def has_include(path: Path) -> bool:
     try:
-        return _INCLUDE.search(path.read_bytes()) is not None
+        return source_has_include(path.read_bytes())
     except OSError:
         return False  # glslang reports the unreadable file
+
+
+def source_has_include(source: bytes) -> bool:
+    return _INCLUDE.search(source) is not None
 
 
 def group_options(paths: Iterable[Path], options: Options | None) -> tuple[str, ...]:
