@@ -8,7 +8,7 @@ process may peak above 1 GiB. The exit status is 1 when the largest size misses 
 
 What is compared, per stage (shader_specs/phong_fragment.yaml, shader_specs/gouraud_vertex.yaml):
 - shaderlab, isolated: check_spec(..., CheckOptions(samples=N)) as the CLI runs it: spec load,
-  three glslang runs, cases, reference, binding, the GPU part in a child process (pickled both
+  one glslang child, cases, reference, binding, the GPU part in a child process (pickled both
   ways), comparison. Peak RSS of this process and of the child (polled VmHWM, see PeakWatcher).
 - shaderlab, in-process: the same with isolate=False.
 - plain: what a careful user writes by hand with moderngl: program linked once, then per run the

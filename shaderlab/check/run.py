@@ -205,12 +205,12 @@ def _reflection(spec: Spec, compiled: Compiled, link_reason: str) -> Reflection 
     failure = _compile_failure(spec, [d for found in compiled.diagnostics.values() for d in found])
     if failure is not None:
         return failure
-    error = compiled.reflection
-    if isinstance(error, CompileFailed):
-        return spec_result(spec, status=FAILED, reason=link_reason, message=str(error),
-                           diagnostics=tuple(error.diagnostics))
-    assert error is not None  # None only where a file has a compile error
-    return error
+    reflection = compiled.reflection
+    if isinstance(reflection, CompileFailed):
+        return spec_result(spec, status=FAILED, reason=link_reason, message=str(reflection),
+                           diagnostics=tuple(reflection.diagnostics))
+    assert reflection is not None  # None only where a file has a compile error
+    return reflection
 
 
 def _compile_failure(spec: Spec, diagnostics: Sequence[Diagnostic]) -> SpecResult | None:

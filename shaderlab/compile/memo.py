@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections import OrderedDict
 from collections.abc import Mapping
+from contextlib import suppress
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Generic, TypeVar
@@ -51,7 +52,10 @@ V = TypeVar("V")
 
 
 class LRU(Generic[K, V]):
-    """A dict that forgets its least recently used entry beyond ``size`` entries."""
+    """A dict that forgets its least recently used entry beyond ``size`` entries.
+
+    Threads may share it without a lock (which a fork could copy held): each OrderedDict call
+    is atomic under the GIL, and an entry another thread dropped in between is simply gone."""
 
     def __init__(self, size: int) -> None:
         self.size = size
@@ -60,14 +64,19 @@ class LRU(Generic[K, V]):
     def get(self, key: K) -> V | None:
         found = self.entries.get(key)
         if found is not None:
-            self.entries.move_to_end(key)
+            with suppress(KeyError):
+                self.entries.move_to_end(key)
         return found
 
     def put(self, key: K, value: V) -> None:
         self.entries[key] = value
-        self.entries.move_to_end(key)
-        while len(self.entries) > self.size:
-            self.entries.popitem(last=False)
+        with suppress(KeyError):
+            self.entries.move_to_end(key)
+            while len(self.entries) > self.size:
+                self.entries.popitem(last=False)
+
+    def clear(self) -> None:
+        self.entries.clear()
 
     def __len__(self) -> int:
         return len(self.entries)
@@ -79,8 +88,8 @@ ASTS: LRU[FileKey, str] = LRU(MEMO_ENTRIES)
 
 def clear() -> None:
     """Forget everything (tests compare results with and without the memo)."""
-    PROGRAMS.entries.clear()
-    ASTS.entries.clear()
+    PROGRAMS.clear()
+    ASTS.clear()
 
 
 def file_key(compiler: Compiler, stage: Stage, path: Path, options: Options | None) -> FileKey | None:
