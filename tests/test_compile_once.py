@@ -21,6 +21,7 @@ from shaderlab.compile import (
     compile_for_check,
     compile_shaders,
     find_compiler,
+    libglslang,
     memo,
     reflect,
 )
@@ -222,3 +223,32 @@ def test_the_memo_keeps_only_the_latest_entries() -> None:
     lru.put("c", 3)
     assert (lru.get("a"), lru.get("b"), lru.get("c"), len(lru)) == (1, None, 3, 2)
     assert memo.PROGRAMS.size == memo.ASTS.size == memo.MEMO_ENTRIES == 256
+
+
+def test_a_compile_child_that_dies_leaves_the_answer_to_glslangvalidator(
+    compiler: Compiler, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    program = [(Stage.VERTEX, ROOT / "shaders" / "phong.vert"), (Stage.FRAGMENT, ROOT / "shaders" / "phong.frag")]
+    expected = compile_for_check(compiler, program)
+    memo.clear()
+    monkeypatch.setattr(libglslang, "isolated_each", lambda computes: [None] * len(computes))
+    answered = compile_for_check(compiler, program)
+    assert (answered.diagnostics, answered.reflection) == (expected.diagnostics, expected.reflection)
+    assert isinstance(answered.reflection, Reflection) and answered.reflection.uniforms
+    assert answered.asts == {}  # the processes make them when declare asks
+
+
+def test_with_another_thread_running_the_separate_calls_answer(compiler: Compiler) -> None:
+    program = [(Stage.FRAGMENT, ROOT / "shaders" / "phong.frag")]
+    expected = compile_for_check(compiler, program)
+    memo.clear()
+    release = threading.Event()
+    waiting = threading.Thread(target=release.wait)
+    waiting.start()
+    try:
+        assert not libglslang.can_fork()
+        answered = compile_for_check(compiler, program)
+    finally:
+        release.set()
+        waiting.join()
+    assert (answered.diagnostics, answered.reflection) == (expected.diagnostics, expected.reflection)

@@ -12,9 +12,8 @@ from __future__ import annotations
 from collections import OrderedDict
 from collections.abc import Mapping
 from contextlib import suppress
-from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Generic, TypeVar
+from typing import TYPE_CHECKING, Generic, NamedTuple, TypeVar
 
 from shaderlab.compile.discovery import Compiler
 from shaderlab.compile.messages import CompileFailed, Program
@@ -32,9 +31,9 @@ FileKey = tuple[Compiler, Stage, Path, bytes, tuple[str, ...]]
 ProgramKey = tuple[FileKey, ...]
 
 
-@dataclass(frozen=True)
-class Compiled:
-    """Everything check needs of one program's files (a single stage is a program of one).
+class Compiled(NamedTuple):
+    """Everything check needs of one program's files (a single stage is a program of one); a
+    NamedTuple, as Compiler (lint's start-up never imports dataclasses).
 
     ``diagnostics``: compile_shaders' answer (each file compiled on its own). ``reflection``:
     reflect's answer, or the CompileFailed it raises; None where a file has a compile error
