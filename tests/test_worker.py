@@ -89,13 +89,15 @@ def test_one_worker_serves_job_after_job(worker: Worker) -> None:
     assert [run(worker, pid) for _ in range(3)] == [first] * 3
 
 
-@pytest.mark.parametrize(("func", "memory_limit"), [(spin, None), (segfault, None), (allocate, 512 << 20),
-                                                     (fail, None)])
+# Only the spinning job may reach its CPU limit: filling 512 MiB costs the kernel a CPU time of
+# its own, which must not race the memory limit.
+@pytest.mark.parametrize(("func", "timeout", "memory_limit"), [
+    (spin, 0.5, None), (segfault, 10.0, None), (allocate, 10.0, 512 << 20), (fail, 10.0, None)])
 def test_a_failed_job_gets_the_message_of_a_child_per_job_and_a_fresh_worker_serves_the_next(
-        worker: Worker, func: Callable[[], None], memory_limit: int | None) -> None:
+        worker: Worker, func: Callable[[], None], timeout: float, memory_limit: int | None) -> None:
     before = run(worker, pid)
-    failure = run(worker, func, timeout=0.5, memory_limit=memory_limit)
-    alone = run_isolated(func, (), timeout=0.5, memory_limit=memory_limit)
+    failure = run(worker, func, timeout=timeout, memory_limit=memory_limit)
+    alone = run_isolated(func, (), timeout=timeout, memory_limit=memory_limit)
     assert isinstance(failure, ChildFailure)
     assert failure == alone
     after = run(worker, pid)
