@@ -26,6 +26,7 @@ from shaderlab.compile import (
     reflect,
 )
 from shaderlab.compile import inprocess as glslang_batch
+from shaderlab.compile.api import compiles_as_alone
 from shaderlab.compile.process import ast_texts_with_processes
 from shaderlab.diagnostics import Severity
 from shaderlab.glsl.stages import Stage
@@ -107,23 +108,30 @@ def test_one_compile_gives_what_the_separate_calls_give(
         folder = tmp_path
     assert isinstance(folder, Path)
     programs = _programs(shader_files([folder]))
-    in_one_child = 0
+    # A version-less vertex shader linked with an ES fragment shader is read as ES there, not as
+    # alone: the separate calls answer for that program (and leave its ASTs to ast_texts).
+    alone = [program for program in programs if compiles_as_alone(program)]
+    assert len(programs) - len(alone) == (1 if folder == tmp_path else 0)
     for program in programs:
-        in_one_child += glslang_batch.compile_once_in_process(compiler, program) is not None
         once = compile_for_check(compiler, program)
         _assert_as_separate_calls(compiler, program, once)
-        # The -i texts a file gets compiled on its own, in this process, and through glslangValidator.
-        assert once.asts == glslang_batch.ast_texts(compiler, program, isolate=False), program
+        if program in alone:
+            assert glslang_batch.compile_once_in_process(compiler, program) is not None
+            # The -i texts a file gets compiled on its own, in this process, and through glslangValidator.
+            assert once.asts == glslang_batch.ast_texts(compiler, program, isolate=False), program
+        else:
+            assert once.asts == {}
         memo.clear()
-    assert in_one_child == len(programs) > 5
+    assert len(alone) > 5
 
 
 def test_the_asts_are_glslangvalidators(compiler: Compiler, tmp_path: Path) -> None:
     for name, text in TRICKY.items():
         (tmp_path / name).write_text(text)
     for program in _programs(shader_files([tmp_path])):
-        assert compile_for_check(compiler, program).asts == \
-            ast_texts_with_processes(compiler._replace(library=None), program), program
+        if compiles_as_alone(program):
+            assert compile_for_check(compiler, program).asts == \
+                ast_texts_with_processes(compiler._replace(library=None), program), program
 
 
 def test_the_process_backend_gives_the_same(compiler: Compiler, tmp_path: Path) -> None:

@@ -18,6 +18,7 @@ from shaderlab.compile import (
     Program,
     ast_texts,
     check_shaders,
+    compile_shaders,
     find_compiler,
     link_programs,
 )
@@ -332,5 +333,32 @@ def test_ast_texts_are_glslangvalidators(
     singles, programs = group_programs(shader_files([*CORPORA, tmp_path]))
     check_shaders(library_compiler, [(f.stage, f.path) for f in singles],
                   [[(f.stage, f.path) for f in p] for p in programs])
-    assert set(glslang_batch._ASTS.values()) == set(expected.values())  # the check made them all
+    # The check made them all, but for noversion.vert: its program with an ES fragment shader
+    # reads it as ES, so its own AST (GLSL 1.10) is made by ast_texts below.
+    made = set(glslang_batch._ASTS.values())
+    assert made < set(expected.values())
+    assert [path.name for path, text in expected.items() if text not in made] == ["noversion.vert"]
     assert ast_texts(library_compiler, files) == expected
+
+
+# A file without #version is GLSL 1.10 (the GLSL specification), unless it speaks ES.
+VERSIONLESS = {
+    "desktop.frag": "uniform float k;\nvoid main() { float x = k; gl_FragColor = vec4(x); }\n",
+    "webgl.frag": "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+    "qualified.frag": "varying lowp vec4 c;\nvoid main() { gl_FragColor = c; }\n",
+    "es_only.frag": "void main() { int i = 1; float f = i; gl_FragColor = vec4(f); }\n",
+}
+
+
+@pytest.mark.parametrize("which", ["library", "process"])
+def test_a_file_without_version_is_glsl_110_unless_it_speaks_es(
+        which: str, library_compiler: Compiler, process_compiler: Compiler, tmp_path: Path) -> None:
+    compiler = library_compiler if which == "library" else process_compiler
+    for name, text in VERSIONLESS.items():
+        (tmp_path / name).write_text(text)
+    found = compile_shaders(compiler, [(Stage.FRAGMENT, tmp_path / name) for name in VERSIONLESS])
+    messages = {path.name: [d.message for d in found[path]] for path in found}
+    # glslangValidator alone would reject desktop.frag's float for its missing default precision
+    assert messages["desktop.frag"] == messages["webgl.frag"] == messages["qualified.frag"] == []
+    # GLSL 1.10 converts no int to float either
+    assert messages["es_only.frag"] and "cannot convert" in messages["es_only.frag"][0]

@@ -131,7 +131,7 @@ def _compile_for_check(compiler: Compiler, files: Program, options: Options | No
     from shaderlab.compile.inprocess import compile_once_in_process
     from shaderlab.compile.libglslang import can_fork
 
-    if not can_fork():
+    if not can_fork() or not compiles_as_alone(files):
         return _separately(compiler, files, options)
     once = compile_once_in_process(compiler, files)
     if once is None:  # a crash, a limit or an unreadable file: glslangValidator says which
@@ -144,6 +144,19 @@ def _compile_for_check(compiler: Compiler, files: Program, options: Options | No
 
         reflection = _reflected(lambda: reflect_with_process(compiler, files, options))
     return Compiled({path: tuple(found) for path, found in diagnostics.items()}, reflection, texts)
+
+
+def compiles_as_alone(files: Program) -> bool:
+    """Whether each of ``files`` compiles in their program as on its own, so that the program's
+    compile gives each file's own messages and AST: not so where a file without #version is read
+    as ES for its program's sake (shaderlab.compile.options.default_version)."""
+    from shaderlab.compile.options import same_alone
+
+    try:
+        sources = [path.read_bytes() for _, path in files]
+    except OSError:
+        return True  # compile_once_in_process leaves an unreadable file to glslangValidator
+    return all(same_alone(source, sources) for source in sources)
 
 
 def _separately(compiler: Compiler, files: Program, options: Options | None) -> Compiled:

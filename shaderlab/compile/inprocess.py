@@ -18,7 +18,6 @@ from typing import TYPE_CHECKING, Any
 
 from shaderlab.compile.discovery import Compiler
 from shaderlab.compile.libglslang import (
-    DEFAULT_VERSION,
     Glslang,
     ProgramLogs,
     ShaderLog,
@@ -37,6 +36,7 @@ from shaderlab.compile.messages import (
     parse_output,
     without_link_cascade,
 )
+from shaderlab.compile.options import default_version, same_alone
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.stages import Stage
 
@@ -147,8 +147,11 @@ def _program_diagnostics(
         return None  # the C interface names no file in a located link message: -l does
     stages = {path: stage for stage, path in program}
     diagnostics: list[Diagnostic] = []
+    texts = [source for _, source in sources]
     for (stage, path), (_, source), (_, log) in zip(program, sources, compile_logs):
-        diagnostics.extend(parse_output(_messages(log, stage, source, keep), {str(path): path}, stages,
+        # a file's AST is kept for ast_texts only where the program compiled it as it compiles alone
+        own = keep and same_alone(source, texts)
+        diagnostics.extend(parse_output(_messages(log, stage, source, own), {str(path): path}, stages,
                                         linked=False))
     # -l prints every file's name before its messages: the last one is current at link time.
     names = {str(path): path for _, path in reversed(program)}
@@ -253,8 +256,7 @@ def prepare_tables(glslang: Glslang, sources: Iterable[bytes]) -> None:
     """prepare_symbol_tables with the library loaded already; tables built earlier in this
     process cost a trivial compile each (~1 ms), so a run asks again before every fork."""
     for number, profile in sorted(symbol_table_versions(sources)):
-        header = b"" if (number, profile) == (DEFAULT_VERSION, "") else \
-            f"#version {number} {profile}".strip().encode() + b"\n"
+        header = f"#version {number} {profile}".strip().encode() + b"\n"
         glslang.compile(Stage.VERTEX, header + b"void main() {}\n")
 
 
@@ -263,7 +265,7 @@ def symbol_table_versions(sources: Iterable[bytes]) -> set[tuple[int, str]]:
     wanted: set[tuple[int, str]] = set()
     for source in sources:
         found = _VERSION_LINE.search(source)
-        number = int(found.group(1)) if found else DEFAULT_VERSION
+        number = int(found.group(1)) if found else default_version(source)
         profile = found.group(2).decode() if found and found.group(2) else ""
         if number >= 150 and number not in (300, 310, 320) and not profile:
             profile = "core"  # glslang's default profile from 150 on

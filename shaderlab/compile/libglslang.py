@@ -42,6 +42,7 @@ from typing import TypeVar
 
 from shaderlab.compile.discovery import RESOURCES
 from shaderlab.compile.discovery import library_next_to as library_next_to
+from shaderlab.compile.options import default_version
 from shaderlab.glsl.stages import Stage
 from shaderlab.sandbox import batch
 from shaderlab.sandbox.fork import cores
@@ -52,9 +53,9 @@ from shaderlab.sandbox.fork import cores
 # EShLanguage / glslang_stage_t: the same numbering in both interfaces.
 _STAGE_INDEX = {Stage.VERTEX: 0, Stage.TESS_CONTROL: 1, Stage.TESS_EVALUATION: 2,
                 Stage.GEOMETRY: 3, Stage.FRAGMENT: 4, Stage.COMPUTE: 5}
-# What glslangValidator passes when given no options (StandAlone.cpp: CompileFile and
-# CompileAndLinkShaderUnits): ES 100 when #version is missing, no profile, EShMsgDefault.
-DEFAULT_VERSION = 100
+# What glslangValidator passes when given no options but -d where the file speaks no ES
+# (StandAlone.cpp: CompileFile and CompileAndLinkShaderUnits): the version a file without
+# #version is read as (shaderlab.compile.options.default_version), no profile, EShMsgDefault.
 _NO_PROFILE = 1  # GLSLANG_NO_PROFILE
 _OPT_NONE = 1  # EShOptNone
 _MSG_DEFAULT = 0
@@ -122,7 +123,7 @@ class Glslang:
         if not self.lib.glslang_initialize_process():
             raise OSError(f"{path}: glslang_initialize_process failed")
 
-    def compile(self, stage: Stage, source: bytes, ast: bool = False) -> ShaderLog:
+    def compile(self, stage: Stage, source: bytes, ast: bool = False, version: int | None = None) -> ShaderLog:
         """One file on its own, as ``glslangValidator FILE`` compiles it (``-i`` with ``ast``:
         the same messages, then the typed AST from a ``Shader version:`` line on)."""
         lib = self.lib
@@ -130,7 +131,7 @@ class Glslang:
         try:
             strings = (ctypes.c_char_p * 1)(source)
             ok = lib.ShCompile(handle, strings, 1, None, _OPT_NONE, self.resource, 0,
-                               DEFAULT_VERSION, False, _MSG_AST if ast else _MSG_DEFAULT)
+                               version or default_version(source), False, _MSG_AST if ast else _MSG_DEFAULT)
             return bool(ok), _text(lib.ShGetInfoLog(handle))
         finally:
             lib.ShDestruct(handle)
@@ -150,7 +151,8 @@ class Glslang:
     def _link(self, files: Sequence[tuple[Stage, bytes]], ast: bool, reflect: bool) -> tuple[ProgramLogs, str]:
         lib = self.lib
         dump = ""
-        inputs = [self._input(stage, source) for stage, source in files]
+        version = default_version(*(source for _, source in files))  # one language per program
+        inputs = [self._input(stage, source, version) for stage, source in files]
         shaders = [lib.glslang_shader_create(ctypes.byref(i)) for i in inputs]
         program = lib.glslang_program_create()
         try:
@@ -169,7 +171,7 @@ class Glslang:
             lib.glslang_program_delete(program)  # the program before its shaders (glslang's rule)
             for shader in shaders:
                 lib.glslang_shader_delete(shader)
-        logs = tuple(self.compile(stage, source, ast) for stage, source in files)
+        logs = tuple(self.compile(stage, source, ast, version) for stage, source in files)
         # ShCompile and the C interface must agree on which files compile, or the link log
         # (made from the C interface's parse of preprocessed text) may not be glslangValidator's.
         consistent = all(log[0] == ok for log, ok in zip(logs, parsed))
@@ -186,9 +188,9 @@ class Glslang:
             return ""
         return _captured_stdout(lambda: dump(this))
 
-    def _input(self, stage: Stage, source: bytes) -> _Input:
+    def _input(self, stage: Stage, source: bytes, version: int) -> _Input:
         return _Input(language=_SOURCE_GLSL, stage=_STAGE_INDEX[stage], code=source,
-                      default_version=DEFAULT_VERSION, default_profile=_NO_PROFILE,
+                      default_version=version, default_profile=_NO_PROFILE,
                       messages=_MSG_DEFAULT, resource=self.resource)
 
 

@@ -24,7 +24,7 @@ from shaderlab.compile.messages import (
     parse_output,
     without_link_cascade,
 )
-from shaderlab.compile.options import Options, group_options
+from shaderlab.compile.options import Options, desktop_default_files, group_options
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ToolError
 from shaderlab.glsl.stages import GLSLANG_STAGE, Stage
@@ -124,6 +124,13 @@ def _check_limits(compiler: Compiler, result: GlslangRun) -> None:
                         hint=hint)
 
 
+def desktop_flag(files: Sequence[tuple[Stage, Path]]) -> list[str]:
+    """``-d`` for a run whose files without #version are read as GLSL 1.10, not ES 1.00
+    (shaderlab.compile.options.default_version): one flag per process, so unlinked files that
+    differ run in separate processes, and a program's files share one default."""
+    return ["-d"] if desktop_default_files(path for _, path in files) else []
+
+
 @contextmanager
 def staged(files: Sequence[tuple[Stage, Path]]) -> Iterator[dict[str, Path]]:
     """Names to pass glslang -> the user's paths.
@@ -169,12 +176,13 @@ def check_with_processes(
     with options (``-D`` needs ``-l``: shaderlab.compile.options). The processes run in parallel.
     """
     plain = [single for single in singles if not group_options([single[1]], options)]
-    batches = split_batch(plain, _cores())
+    desktop = [single for single in plain if desktop_default_files([single[1]])]
+    batches = [*split_batch([s for s in plain if s not in desktop], _cores()), *split_batch(desktop, _cores())]
     groups = [*batches, *([single] for single in singles if single not in plain), *programs]
     result: dict[Path, list[Diagnostic]] = {path: [] for group in groups for _, path in group}
     with _staged_many(groups) as all_names:
-        jobs = [list(names) if index < len(batches) else
-                ["-l", *group_options([path for _, path in group], options), *names]
+        jobs = [[*desktop_flag(group), *names] if index < len(batches) else
+                ["-l", *desktop_flag(group), *group_options([path for _, path in group], options), *names]
                 for index, (group, names) in enumerate(zip(groups, all_names))]
         for index, (group, names, run) in enumerate(zip(groups, all_names, run_many(compiler, jobs))):
             stages = {path: stage for stage, path in group}
@@ -196,12 +204,13 @@ def ast_texts_with_processes(
         return {}
     plain = [f for f in files if not group_options([f[1]], options)]
     configured = [f for f in files if f not in plain]
-    groups = [plain] if plain else []
-    groups.extend([f] for f in configured)
+    desktop = [f for f in plain if desktop_default_files([f[1]])]
+    batches = [batch for batch in ([f for f in plain if f not in desktop], desktop) if batch]
+    groups = [*batches, *([f] for f in configured)]
     with _staged_many(groups) as all_names:
-        jobs = [["-i", *names] if group is plain else
-                ["-l", "-i", *group_options([group[0][1]], options), *names]
-                for group, names in zip(groups, all_names)]
+        jobs = [["-i", *desktop_flag(group), *names] if index < len(batches) else
+                ["-l", "-i", *desktop_flag(group), *group_options([group[0][1]], options), *names]
+                for index, (group, names) in enumerate(zip(groups, all_names))]
         texts: dict[Path, str] = {}
         for names, run in zip(all_names, run_many(compiler, jobs)):
             texts.update(split_files(_before_linked_stage(run.stdout), names))
@@ -264,7 +273,7 @@ def reflect_with_process(compiler: Compiler, shaders: Sequence[tuple[Stage, Path
 
     with staged(shaders) as names:
         extra = group_options([path for _, path in shaders], options)
-        run = run_glslang(compiler, ["-l", "-q", *extra, *names])
+        run = run_glslang(compiler, ["-l", "-q", *desktop_flag(shaders), *extra, *names])
     stages = {path: stage for stage, path in shaders}
     messages, reflection = read_reflection(run.stdout, shaders)
     diagnostics = parse_output(messages + "\n" + run.stderr, names, stages)
