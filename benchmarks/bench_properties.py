@@ -31,10 +31,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _evaluator(spec_path: Path, examples: int, batch: int, name: str):  # type: ignore[no-untyped-def]
     from shaderlab.compile import declare, find_compiler, reflect
+    from shaderlab.execute.bind import bind_stage
     from shaderlab.execute.job import ExecuteJob
+    from shaderlab.execute.passthrough import fragment_inputs
+    from shaderlab.glsl.stages import Stage
     from shaderlab.properties.profiles import CI_PROFILE, RunSettings
     from shaderlab.properties.runner import Evaluator, PropertyJob
     from shaderlab.spec import load_spec
+    from shaderlab.spec.cases import build_cases
     from shaderlab.spec.model import PropertySettings
     from shaderlab.spec.properties import DEFAULT_EXAMPLES
 
@@ -46,13 +50,17 @@ def _evaluator(spec_path: Path, examples: int, batch: int, name: str):  # type: 
     stage, path = next(iter(spec.shaders.items()))
     declared = declare(compiler, stage, path)
     active = reflect(compiler, [(stage, path)]).uniforms
-    job = ExecuteJob(str(path), path.read_text(encoding="utf-8"), None, 0)  # type: ignore[arg-type]
     helpers: tuple[str, ...] = ()
+    table = build_cases(spec, 1, 0)
     if spec.model is not None:
         from shaderlab.compare.expect import expectations
-        from shaderlab.spec.cases import build_cases
 
-        helpers = expectations(spec, spec.model, build_cases(spec, 1, 0)).model_inputs
+        helpers = expectations(spec, spec.model, table).model_inputs
+    # The fragment inputs the generated vertex shader feeds, as the checker sends them to its child.
+    text = path.read_text(encoding="utf-8")
+    binding = bind_stage(spec, stage, path.name, declared, active, declared.used_inputs(), table, helpers)
+    feed = fragment_inputs(text, binding.inputs, binding.input_vars) if stage is Stage.FRAGMENT else None
+    job = ExecuteJob(str(path), text, binding, 0, feed)
     return Evaluator(PropertyJob(spec, job, declared, tuple(active), tuple(declared.used_inputs()),
                                  helpers, RunSettings(CI_PROFILE, None, examples)))
 

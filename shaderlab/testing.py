@@ -23,7 +23,7 @@ import numpy as np
 from shaderlab.compile import CompileFailed, declare, find_compiler, reflect
 from shaderlab.diagnostics import Severity
 from shaderlab.errors import ShaderlabError
-from shaderlab.glsl.linker_objects import Declarations
+from shaderlab.glsl.declarations import Declarations
 from shaderlab.glsl.stages import Stage, detect_stage
 from shaderlab.glsl.types import Variable
 

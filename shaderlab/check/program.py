@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from shaderlab.errors import SpecError, close_match_hint
-from shaderlab.glsl.linker_objects import Declarations
+from shaderlab.glsl.declarations import Declarations
 from shaderlab.glsl.stages import Stage
 from shaderlab.spec.cases import CaseTable
 from shaderlab.spec.model import Mesh, Spec

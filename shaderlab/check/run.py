@@ -26,7 +26,7 @@ from shaderlab.errors import ShaderlabError, SpecError, UsageError
 from shaderlab.execute.bind import bind_stage, require_inputs
 from shaderlab.execute.job import ExecuteJob, ExecuteOutcome, RunFailure, execute_job
 from shaderlab.execute.passthrough import fragment_inputs
-from shaderlab.glsl.linker_objects import Declarations
+from shaderlab.glsl.declarations import Declarations
 from shaderlab.glsl.source import read_source
 from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.types import Variable

@@ -22,7 +22,7 @@ from shaderlab.compare.expect import Expectations, expectations
 from shaderlab.compile import Compiler, declare
 from shaderlab.errors import SpecError, close_match_hint
 from shaderlab.execute.bind import conform, referenced_names
-from shaderlab.glsl.linker_objects import Declarations
+from shaderlab.glsl.declarations import Declarations
 from shaderlab.glsl.stages import Stage
 from shaderlab.reference.raster import RasterResult
 from shaderlab.spec.cases import CaseTable, uniform_values

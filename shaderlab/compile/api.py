@@ -17,7 +17,7 @@ from shaderlab.diagnostics import Diagnostic
 from shaderlab.glsl.stages import Stage
 
 if TYPE_CHECKING:
-    from shaderlab.glsl.linker_objects import Declarations
+    from shaderlab.glsl.declarations import Declarations
     from shaderlab.glsl.types import Reflection
 
 
@@ -105,12 +105,17 @@ def reflect(compiler: Compiler, shaders: Sequence[tuple[Stage, Path]],
 
 
 def declare(compiler: Compiler, stage: Stage, path: Path, options: Options | None = None) -> Declarations:
-    """One shader's declared globals, from its ``-i`` AST. ast_texts picks the backend: in-process
-    it reuses the AST the preceding compile of the same file already made, instead of starting
-    another glslang process."""
-    from shaderlab.glsl.linker_objects import parse_linker_objects
+    """One shader's declared globals: read by shaderlab.glsl.declarations from the source as the
+    driver gets it (gl_source: the ``-D`` defines and ``#include``s of ``options`` applied), with
+    the static use (which globals the code refers to) from glslang's ``-i`` AST. ast_texts picks
+    the backend: in-process it reuses the AST the preceding compile of the same file already
+    made, instead of starting another glslang process."""
+    from shaderlab.compile.project import gl_source
+    from shaderlab.glsl.declarations import declarations_of
+    from shaderlab.glsl.static_use import static_use
 
-    return parse_linker_objects(ast_texts(compiler, [(stage, path)], options)[path])
+    used = static_use(ast_texts(compiler, [(stage, path)], options)[path])
+    return declarations_of(gl_source(path, options), stage, used)
 
 
 _VERSIONS: dict[str, str] = {}

@@ -13,7 +13,7 @@ import numpy as np
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import SpecError, close_match_hint
-from shaderlab.glsl.linker_objects import Declarations
+from shaderlab.glsl.declarations import Declarations
 from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.types import GLSLType, Variable, type_from_name
 from shaderlab.spec.cases import CaseTable

@@ -19,8 +19,9 @@ class ExecuteJob:
     text: str
     binding: StageBinding
     count: int  # number of cases
-    # A fragment job's inputs with the source's locations and interpolation (fragment_inputs),
-    # computed once by the parent so that the child does not read the declarations again.
+    # A fragment job's inputs with the source's locations and interpolation (fragment_inputs):
+    # the parent reads the declarations, the child never parses the source. Required for a
+    # fragment job; a vertex job feeds its binding's input_vars.
     feed: tuple[Variable, ...] | None = None
 
 
@@ -41,14 +42,17 @@ class ExecuteOutcome:
 
 def execute_job(job: ExecuteJob) -> ExecuteOutcome:
     from shaderlab.execute import ShaderSource, run_fragment, run_vertex
+    from shaderlab.execute.context import ExecutionError
 
     binding = job.binding
     source = ShaderSource(binding.stage, job.text, job.path)
     if binding.stage is Stage.FRAGMENT:
-        feed = binding.input_vars if job.feed is None else job.feed
-        result = run_fragment(source, binding.inputs, feed, binding.output_vars,
+        if job.feed is None:
+            raise ExecutionError("a fragment job needs its inputs from the parent (ExecuteJob.feed, "
+                                 "from shaderlab.execute.passthrough.fragment_inputs)", path=job.path)
+        result = run_fragment(source, binding.inputs, job.feed, binding.output_vars,
                               list(binding.uniform_sets), binding.groups, binding.textures, count=job.count,
-                              inputs_complete=job.feed is not None)
+                              inputs_complete=True)
         return ExecuteOutcome(dict(result.outputs), tuple(result.inactive_uniforms),
                               tuple(result.unset_uniforms), tuple(result.inactive_inputs),
                               np.asarray(result.discarded, dtype=bool))

@@ -6,7 +6,7 @@ an operation, bare labels (``Condition``, ``true case``, ``Loop Body``, ...) bef
 name, and ``Constant:`` followed by its values one depth deeper. The tree keeps that text as it is
 (rules match glslang's fixed operator names, e.g. ``dot-product``), folds every label onto the
 child it names, and splits off the functions and the "Linker Objects" list (every global, used
-or not; shaderlab.glsl.linker_objects reads the same list for the checker).
+or not: lint rules read it; the checker reads declarations from the source, shaderlab.glsl.declarations).
 
 One glslang process prints the ASTs of many files, each after a line with the file's name
 (split_files cuts them apart).

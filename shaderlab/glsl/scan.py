@@ -10,16 +10,17 @@ declare one, else by name.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from typing import NamedTuple
 
+from shaderlab.glsl.preprocess import active_text, evaluate
 from shaderlab.glsl.stages import Stage
 
 # One alternative per token kind; whitespace and newlines are matched so positions stay exact.
 _TOKEN = re.compile(
     r"(?P<newline>\r\n|\n|\r)"
     r"|(?P<space>[ \t\f\v]+)"
-    r"|(?P<line_comment>//[^\r\n]*)"
+    r"|(?P<line_comment>//(?:\\(?:\r\n|\n|\r)|[^\r\n])*)"  # a backslash-newline continues it
     r"|(?P<block_comment>/\*.*?(?:\*/|\Z))"
     r"|(?P<ident>[A-Za-z_][A-Za-z_0-9]*)"
     r"|(?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?[A-Za-z]*)"
@@ -56,13 +57,13 @@ def tokenize(text: str) -> list[Token]:
             in_directive = in_directive and continued
             line, line_start, at_line_start = line + 1, match.end(), True
             continue
-        if kind == "block_comment":
+        if kind in ("block_comment", "line_comment") and "\n" in value:
             newlines = value.count("\n")
             if newlines:
                 line += newlines
                 line_start = match.start() + value.rindex("\n") + 1
             continue
-        if kind in ("space", "line_comment"):
+        if kind in ("space", "line_comment", "block_comment"):
             continue
         if at_line_start and value == "#":
             in_directive = True
@@ -106,24 +107,100 @@ class Declaration(NamedTuple):
         return self.type_name + (f"[{self.array_size}]" if self.array_size is not None else "")
 
 
-def scan_declarations(text: str) -> list[Declaration]:
-    """The global declarations of ``text``; a name ``#define``d as a whole number reads as that
-    number, as the preprocessor would make it (``layout(location = COLOR)`` with ``#define COLOR 3``)."""
-    numbers = dict(_INTEGER_DEFINE.findall(text))
-    tokens = tokenize(text)
-    if numbers:
-        tokens = [t._replace(text=numbers[t.text]) if t.text in numbers else t for t in tokens]
-    return list(_declarations(tokens))
+class Member(NamedTuple):
+    """A member of a struct: its type as written, its name, its array size as written."""
+
+    type_name: str
+    name: str
+    array_size: str | None = None
 
 
-_INTEGER_DEFINE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)[ \t]+(\d+)[ \t]*(?://.*)?$", re.MULTILINE)
+class Scan(NamedTuple):
+    """What the scanner reads of one file's globals (shaderlab.glsl.declarations flattens it)."""
+
+    declarations: list[Declaration]  # in/out/uniform variables and interface blocks, in order
+    structs: dict[str, tuple[Member, ...]]  # struct name -> its members
+    constants: dict[str, str]  # a global ``const int`` (or uint) -> its value, when a whole number
+    defaults: list[tuple[str, tuple[str, ...]]]  # qualifiers alone: ``layout(triangles) in;``
 
 
-def _declarations(tokens: Sequence[Token]) -> Iterator[Declaration]:
+def scan(text: str) -> Scan:
+    """The globals of ``text`` after preprocessing (shaderlab.glsl.preprocess): the branches of
+    ``#if`` not taken are not read, and an object-like macro reads as what it stands for
+    (``layout(location = COLOR)`` with ``#define COLOR 3``, ``uniform Light lights[LIGHTS]``)."""
+    active = active_text(text)
+    tokens = tokenize(active.text)
+    macros = {name: body for name, body in active.macros.items() if body != "\0"}
+    if macros:
+        tokens = _expand_macros(tokens, macros)
+    found = Scan([], {}, {}, [])
     for statement, body in _statements(tokens):
-        declared = _parse_statement(statement, body)
+        declared = _parse_statement(statement, body, found.structs)
         if declared is not None:
-            yield from declared
+            found.declarations.extend(declared)
+        elif body is not None and statement and statement[0].text == "struct" and len(statement) > 1:
+            found.structs[statement[1].text] = _struct_members(body)
+        elif body is None and statement:
+            qualifiers, index = _parse_qualifiers(statement)
+            if index >= len(statement) and qualifiers.storage is not None:
+                found.defaults.append((qualifiers.storage, qualifiers.words))
+            else:
+                _constant(statement, found.constants)
+    return found
+
+
+def scan_declarations(text: str) -> list[Declaration]:
+    """The global ``in``/``out``/``uniform`` declarations of ``text`` (see scan)."""
+    return scan(text).declarations
+
+
+_MAX_MACRO_DEPTH = 16
+# Tokens macros may add to one file: a "macro bomb" (each macro ten of the one before) would
+# otherwise take the scanner's memory; beyond it a macro stays as written.
+MAX_EXPANDED_TOKENS = 1 << 16
+
+
+def _expand_macros(tokens: Sequence[Token], macros: Mapping[str, str]) -> list[Token]:
+    """Each macro token replaced by the tokens of its body, at the macro's position."""
+    budget = [MAX_EXPANDED_TOKENS]
+    return _expanded(tokens, macros, budget, 0)
+
+
+def _expanded(tokens: Sequence[Token], macros: Mapping[str, str], budget: list[int], depth: int) -> list[Token]:
+    result: list[Token] = []
+    for token in tokens:
+        body = macros.get(token.text) if token.kind == "ident" else None
+        if body is None or depth >= _MAX_MACRO_DEPTH or budget[0] <= 0:
+            result.append(token)
+            continue
+        inner = [t._replace(line=token.line, column=token.column) for t in tokenize(body)]
+        budget[0] -= len(inner)
+        result.extend(_expanded(inner, {k: v for k, v in macros.items() if k != token.text}, budget, depth + 1))
+    return result
+
+
+def _struct_members(body: Sequence[Token]) -> tuple[Member, ...]:
+    members: list[Member] = []
+    for statement, _body in _statements(body):
+        _, start = _parse_qualifiers(statement)
+        if start >= len(statement) or statement[start].kind != "ident":
+            continue
+        type_array, after = _array_suffix(statement, start + 1)
+        for name, array in _declarators(statement, after):
+            members.append(Member(statement[start].text, name.text, array if array is not None else type_array))
+    return tuple(members)
+
+
+def _constant(statement: Sequence[Token], constants: dict[str, str]) -> None:
+    """``const int N = 4;`` (or an expression of earlier constants): N's value."""
+    texts = [t.text for t in statement]
+    equals = texts.index("=") if "=" in texts else 0
+    if equals < 3 or "const" not in texts[:equals] or texts[equals - 2] not in ("int", "uint") \
+            or statement[equals - 1].kind != "ident":
+        return
+    value = evaluate(" ".join(texts[equals + 1:]), constants)
+    if value is not None:
+        constants[texts[equals - 1]] = str(value)
 
 
 def _statements(tokens: Sequence[Token]) -> Iterator[tuple[list[Token], list[Token] | None]]:
@@ -215,18 +292,25 @@ def _layout_location(tokens: Sequence[Token]) -> int | None:
     return None
 
 
-def _parse_statement(statement: list[Token], body: list[Token] | None) -> list[Declaration] | None:
+def _parse_statement(statement: list[Token], body: list[Token] | None,
+                     structs: dict[str, tuple[Member, ...]]) -> list[Declaration] | None:
     qualifiers, index = _parse_qualifiers(statement)
     if qualifiers.storage not in INTERFACE_STORAGE or index >= len(statement):
         return None
-    if body is not None:
+    type_name = statement[index].text
+    if body is not None and type_name == "struct":
+        # uniform struct S { ... } s;  (or an anonymous struct): a variable of a struct type.
+        named = index + 2 < len(statement) and statement[index + 1].kind == statement[index + 2].kind == "ident"
+        type_name = statement[index + 1].text if named else f"struct@{statement[index].line}:{statement[index].column}"
+        structs[type_name] = _struct_members(body)
+        index += 1 if named else 0
+    elif body is not None:
         return [_parse_block(statement, index, body, qualifiers)]
-    type_token = statement[index]
-    if type_token.kind != "ident":
+    elif statement[index].kind != "ident":
         return None
     type_array, after = _array_suffix(statement, index + 1)
     return [
-        Declaration(qualifiers.storage, type_token.text, name.text, name.line, name.column,
+        Declaration(qualifiers.storage, type_name, name.text, name.line, name.column,
                     array if array is not None else type_array, qualifiers.location,
                     qualifiers.interpolation, qualifiers.words)
         for name, array in _declarators(statement, after)

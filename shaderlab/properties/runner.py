@@ -28,7 +28,7 @@ from shaderlab.compare.verdict import Comparison, compare_outputs
 from shaderlab.errors import SpecError
 from shaderlab.execute.bind import bind_stage
 from shaderlab.execute.job import ExecuteJob, ExecuteOutcome, execute_job
-from shaderlab.glsl.linker_objects import Declarations
+from shaderlab.glsl.declarations import Declarations
 from shaderlab.properties import bulk
 from shaderlab.properties.batches import (
     Batch,

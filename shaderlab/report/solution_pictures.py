@@ -21,7 +21,7 @@ from shaderlab.spec.model import Mesh, Spec
 
 if TYPE_CHECKING:
     from shaderlab.compile import Compiler
-    from shaderlab.glsl.linker_objects import Declarations
+    from shaderlab.glsl.declarations import Declarations
 
 # Vertex input name (lower case, a regular expression searched in it) -> mesh array.
 ATTRIBUTE_NAMES = (("norm", "normal"), ("tex|uv", "texcoord"), ("pos|vert", "position"))

@@ -1,15 +1,16 @@
-"""Every global a shader declares, used or not, from glslang's typed AST (``glslangValidator -i``).
-
-Reflection lists only active variables; a spec must still be allowed to set a uniform the compiler
-optimized away (reported, not an error), and must be told when it names one the shader does not
-declare at all. The AST's "Linker Objects" list has every global with its full type, e.g.
-``'light' ( uniform structure{ global 4-component vector of float ambient, ...})``.
+"""An oracle for shaderlab.glsl.declarations: the same Declarations read from glslang's typed AST
+(``glslangValidator -i``), whose "Linker Objects" list has every global with its type as the
+compiler resolved it (``'light' ( uniform structure{ global 4-component vector of float ambient,
+...})``, array sizes from macros and constants already evaluated). The package reads
+declarations from the source only; the tests (test_declarations.py) and
+benchmarks/bench_declarations.py compare the two on every shader they have.
 """
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 
+from shaderlab.glsl.declarations import Declarations
+from shaderlab.glsl.static_use import static_use
 from shaderlab.glsl.types import GLSLType, Variable, type_from_name
 
 _OBJECT = re.compile(r"^0:\?\s+'(?P<name>[^']+)'\s+\((?P<decl>.*)\)\s*$")
@@ -25,50 +26,31 @@ _SCALARS = {"float": "float", "int": "int", "uint": "uint", "bool": "bool", "dou
 _VECTOR_PREFIX = {"float": "vec", "int": "ivec", "uint": "uvec", "bool": "bvec", "double": "dvec"}
 
 
-@dataclass(frozen=True)
-class Declarations:
-    """Declared globals of one shader, struct members and array elements flattened to GL names."""
-
-    uniforms: dict[str, Variable]
-    inputs: dict[str, Variable]
-    outputs: dict[str, Variable]
-    used: frozenset[str] = frozenset()  # globals the code refers to (static use), by base name
-
-    def used_inputs(self) -> list[str]:
-        return [name for name in self.inputs if name in self.used]
-
-
-_USE = re.compile(r"^0:\d+\s+'(?P<name>[^']+)'\s+\(")
-
-
-def parse_linker_objects(ast_text: str) -> Declarations:
+def linker_objects(ast_text: str) -> Declarations:
+    """The Declarations glslang's "Linker Objects" list gives (static use: from shaderlab.glsl.static_use)."""
     uniforms: dict[str, Variable] = {}
     inputs: dict[str, Variable] = {}
     outputs: dict[str, Variable] = {}
     in_objects = False
-    used: set[str] = set()
     for line in ast_text.splitlines():
         stripped = line.strip()
         if stripped.endswith("Linker Objects"):
             in_objects = True
             continue
         if not in_objects:
-            use = _USE.match(stripped)
-            if use is not None:
-                used.add(use["name"])
             continue
         match = _OBJECT.match(stripped) if in_objects else None
         if match is None or match["name"].startswith(("gl_", "anon@")):
             continue
         words, location, rest = _qualifiers(match["decl"])
         storage = next((w for w in ("uniform", "in", "out") if w in words), None)
-        if storage is None or rest.startswith("block{"):
+        if storage is None or _array(rest)[1].startswith("block{"):  # an interface block, or an array of them
             continue
         interpolation = next((w for w in _INTERPOLATION if w in words), None)
         target = {"uniform": uniforms, "in": inputs, "out": outputs}[storage]
         for name, glsl_type, size in _flatten(match["name"], rest, expand_arrays=storage == "uniform"):
             target[name] = Variable(name, glsl_type, size, location, interpolation)
-    return Declarations(uniforms, inputs, outputs, frozenset(used))
+    return Declarations(uniforms, inputs, outputs, static_use(ast_text))
 
 
 def _qualifiers(decl: str) -> tuple[set[str], int | None, str]:
@@ -130,7 +112,7 @@ def _members(body: str) -> list[tuple[str, str]]:
 
 def parse_type(text: str) -> GLSLType | None:
     """glslang's type words -> GLSLType: '3-component vector of float' -> vec3, '4X3 matrix' -> mat4x3."""
-    text = text.strip()
+    text = _qualifiers(text)[2]  # an array's element keeps its precision: "2-element array of lowp float"
     vector = re.fullmatch(r"(\d)-component vector of (\w+)", text)
     if vector:
         return type_from_name(f"{_VECTOR_PREFIX.get(vector.group(2), 'vec')}{vector.group(1)}")
