@@ -23,11 +23,11 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT))
 
-from declarations_oracle import linker_objects  # noqa: E402
+from declarations_oracle import compiled_asts, differences, linker_objects  # noqa: E402
 
-from shaderlab.compile import Compiler, ast_texts, find_compiler  # noqa: E402
+from shaderlab.compile import find_compiler  # noqa: E402
 from shaderlab.errors import ShaderlabError  # noqa: E402
-from shaderlab.glsl.declarations import Declarations, declarations_of  # noqa: E402
+from shaderlab.glsl.declarations import declarations_of  # noqa: E402
 from shaderlab.glsl.stages import SHADER_EXTENSIONS, Stage, detect_stage  # noqa: E402
 from shaderlab.glsl.static_use import static_use  # noqa: E402
 
@@ -41,7 +41,7 @@ def shader_files(folders: Sequence[Path]) -> list[tuple[Stage, Path]]:
             if path.is_file() and any(path.name.endswith(ext) for ext in SHADER_EXTENSIONS):
                 try:
                     found.append((detect_stage(path, path.read_text(errors="replace")), path))
-                except Exception:  # noqa: BLE001 - a file of no known stage is not measured
+                except ShaderlabError:  # a file of no known stage is not measured
                     continue
     return found
 
@@ -58,31 +58,6 @@ def manifest_files(manifest: Path) -> list[tuple[Stage, Path]]:
     return found
 
 
-def differences(source: Declarations, glslang: Declarations) -> list[str]:
-    found: list[str] = []
-    for kind in ("uniforms", "inputs", "outputs"):
-        mine, theirs = getattr(source, kind), getattr(glslang, kind)
-        if mine == theirs and list(mine) == list(theirs):
-            continue
-        for name in [*theirs, *(n for n in mine if n not in theirs)]:
-            if mine.get(name) != theirs.get(name):
-                found.append(f"{kind} {name}: source {mine.get(name)} glslang {theirs.get(name)}")
-        if not found:
-            found.append(f"{kind} order: source {list(mine)} glslang {list(theirs)}")
-    return found
-
-
-def _asts(compiler: Compiler, batch: Sequence[tuple[Stage, Path]]) -> list[str | None]:
-    """Each file's AST text; a batch glslang cannot finish (a macro bomb) is retried file by file."""
-    try:
-        texts = ast_texts(compiler, batch)
-    except ShaderlabError:
-        if len(batch) == 1:
-            return [None]
-        return [text for single in batch for text in _asts(compiler, [single])]
-    return [texts.get(path) for _, path in batch]
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="*", type=Path, default=[ROOT / "shaders", ROOT / "tests"])
@@ -95,8 +70,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     shown: list[str] = []
     for start in range(0, len(files), BATCH):
         batch = files[start:start + BATCH]
-        for (stage, path), text in zip(batch, _asts(compiler, batch)):
-            if text is None or "ERROR:" in text or "Linker Objects" not in text:
+        for (stage, path), text in zip(batch, compiled_asts(compiler, batch)):
+            if text is None:
                 continue
             compiled += 1
             source = declarations_of(path.read_text(encoding="utf-8", errors="replace"), stage,

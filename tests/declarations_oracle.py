@@ -8,10 +8,44 @@ benchmarks/bench_declarations.py compare the two on every shader they have.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
+from pathlib import Path
 
+from shaderlab.compile import Compiler, ast_texts
+from shaderlab.errors import ShaderlabError
 from shaderlab.glsl.declarations import Declarations
+from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.static_use import static_use
 from shaderlab.glsl.types import GLSLType, Variable, type_from_name
+
+
+def compiled_asts(compiler: Compiler, files: Sequence[tuple[Stage, Path]]) -> list[str | None]:
+    """Each file's AST text, None where glslang does not compile it alone; a batch glslang cannot
+    finish (a macro bomb runs out of memory) is retried file by file."""
+    try:
+        texts = ast_texts(compiler, files)
+    except ShaderlabError:
+        if len(files) == 1:
+            return [None]
+        return [text for single in files for text in compiled_asts(compiler, [single])]
+    found = [texts.get(path) for _, path in files]
+    return [t if t is not None and "ERROR:" not in t and "Linker Objects" in t else None for t in found]
+
+
+def differences(source: Declarations, glslang: Declarations) -> list[str]:
+    """Each variable whose name, type, size, location, interpolation or order differs (static use
+    is glslang's on both sides)."""
+    found: list[str] = []
+    for kind in ("uniforms", "inputs", "outputs"):
+        mine, theirs = getattr(source, kind), getattr(glslang, kind)
+        if mine == theirs and list(mine) == list(theirs):
+            continue
+        for name in [*theirs, *(n for n in mine if n not in theirs)]:
+            if mine.get(name) != theirs.get(name):
+                found.append(f"{kind} {name}: source {mine.get(name)} glslang {theirs.get(name)}")
+        if not found:
+            found.append(f"{kind} order: source {list(mine)} glslang {list(theirs)}")
+    return found
 
 _OBJECT = re.compile(r"^0:\?\s+'(?P<name>[^']+)'\s+\((?P<decl>.*)\)\s*$")
 _QUALIFIERS = frozenset({

@@ -162,20 +162,22 @@ MAX_EXPANDED_TOKENS = 1 << 16
 
 def _expand_macros(tokens: Sequence[Token], macros: Mapping[str, str]) -> list[Token]:
     """Each macro token replaced by the tokens of its body, at the macro's position."""
-    budget = [MAX_EXPANDED_TOKENS]
-    return _expanded(tokens, macros, budget, 0)
+    bodies = {name: tokenize(body) for name, body in macros.items()}
+    return _expanded(tokens, bodies, frozenset(), [MAX_EXPANDED_TOKENS])
 
 
-def _expanded(tokens: Sequence[Token], macros: Mapping[str, str], budget: list[int], depth: int) -> list[Token]:
+def _expanded(tokens: Sequence[Token], bodies: Mapping[str, list[Token]], outer: frozenset[str],
+              budget: list[int]) -> list[Token]:
+    """``outer``: the macros being expanded, which stay as written inside themselves (as in C)."""
     result: list[Token] = []
     for token in tokens:
-        body = macros.get(token.text) if token.kind == "ident" else None
-        if body is None or depth >= _MAX_MACRO_DEPTH or budget[0] <= 0:
+        body = bodies.get(token.text) if token.kind == "ident" and token.text not in outer else None
+        if body is None or len(outer) >= _MAX_MACRO_DEPTH or budget[0] <= 0:
             result.append(token)
             continue
-        inner = [t._replace(line=token.line, column=token.column) for t in tokenize(body)]
-        budget[0] -= len(inner)
-        result.extend(_expanded(inner, {k: v for k, v in macros.items() if k != token.text}, budget, depth + 1))
+        budget[0] -= len(body)
+        inner = [t._replace(line=token.line, column=token.column) for t in body]
+        result.extend(_expanded(inner, bodies, outer | {token.text}, budget))
     return result
 
 
