@@ -1,8 +1,8 @@
 """Bind a spec's values to a shader's declared interface: what to feed, what to upload, what to read.
 
-Names are checked against what the shader *declares* (glslang's AST), so a spec that sets a uniform
-the compiler optimized away is reported, not rejected; a name the shader does not declare at all is
-an error unless the spec itself uses it to compute other values (a helper value).
+Names are checked against what the shader *declares* (shaderlab.glsl.declarations), so a spec that
+sets a uniform the compiler optimized away is reported, not rejected; a name the shader does not
+declare at all is an error unless the spec itself uses it to compute other values (a helper value).
 """
 from __future__ import annotations
 

@@ -1,11 +1,18 @@
-"""Global interface declarations of a GLSL file, and the vertex -> fragment interface check.
+"""The one parser of a GLSL file's global declarations: lint, reflection and the checker all read
+them here (shaderlab.glsl.declarations names them as GL does for the checker).
 
 A small tokenizer (identifiers, numbers, punctuation; comments and preprocessor lines skipped, so
 ``#version`` and a commented-out ``in vec3 x;`` are not declarations), then a parser of the
-statements at brace depth 0. Function bodies and struct bodies are skipped; an interface block
-(``out Block { vec3 n; } name;``) becomes one Declaration with its members. Between stages
-blocks are matched by block name, as GLSL does; loose variables by location when both sides
-declare one, else by name.
+statements at brace depth 0. scan first preprocesses as glslang would (shaderlab.glsl.preprocess:
+the branches of ``#if`` not taken are not read, object-like macros are expanded), so it reads the
+text the compiler reads, at the file's own lines and columns. Function bodies are skipped; struct
+definitions are kept by name with their members; a global ``const int`` keeps its value (array
+sizes use it); an interface block (``out Block { vec3 n; } name;``) becomes one Declaration with
+its members. Between stages blocks are matched by block name, as GLSL does; loose variables by
+location when both sides declare one, else by name.
+
+Known limits: function-like macros and token pasting (``##``) are not expanded; a declaration
+made by one reads with the macro's name as written.
 """
 from __future__ import annotations
 
