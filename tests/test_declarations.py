@@ -14,7 +14,7 @@ from shaderlab.execute.bind import StageBinding
 from shaderlab.execute.context import ExecutionError
 from shaderlab.execute.job import ExecuteJob, execute_job
 from shaderlab.execute.passthrough import fragment_inputs
-from shaderlab.glsl.declarations import Declarations, declarations_of
+from shaderlab.glsl.declarations import MAX_FLATTENED, Declarations, declarations_of
 from shaderlab.glsl.preprocess import active_text, evaluate
 from shaderlab.glsl.scan import MAX_EXPANDED_TOKENS, scan
 from shaderlab.glsl.stages import SHADER_EXTENSIONS, Stage, detect_stage
@@ -115,7 +115,7 @@ def test_implicit_sizes_of_per_vertex_arrays() -> None:
 def test_legacy_spellings_resolve_by_stage() -> None:
     text = "attribute vec3 a;\nvarying vec2 uv;\nvoid main() {}\n"
     vertex = declarations_of(text, Stage.VERTEX)
-    assert (list(vertex.inputs), list(vertex.outputs)) == (["a", ], ["uv"])
+    assert (list(vertex.inputs), list(vertex.outputs)) == (["a"], ["uv"])
     fragment = declarations_of("varying vec2 uv;\nvoid main() { gl_FragColor = vec4(uv, 0, 1); }\n", Stage.FRAGMENT)
     assert (list(fragment.inputs), list(fragment.outputs)) == (["uv"], [])
 
@@ -167,12 +167,19 @@ def test_a_macro_bomb_stays_bounded() -> None:
     bomb = "#define A0 x+x+x+x+x+x+x+x+x+x\n" + "".join(
         f"#define A{i} " + "+".join([f"A{i - 1}"] * 10) + "\n" for i in range(1, 7))
     assert evaluate("A6", active_text(bomb).macros, defined=True) is None
-    assert len(scan(bomb + "uniform float u[A6];\n").declarations) == 1
-    assert MAX_EXPANDED_TOKENS < 10 ** 6
+    [u] = scan(bomb + "uniform float u[A6];\n").declarations
+    assert u.name == "u" and u.array_size is not None and len(u.array_size) <= 2 * MAX_EXPANDED_TOKENS
 
 
 # glslang runs out of memory on it, as it is meant to: test_a_macro_bomb_stays_bounded reads it.
 MACRO_BOMB = ROOT / "tests/spec_cases/macro_bomb"
+
+
+def test_a_huge_array_of_structs_stays_bounded() -> None:
+    text = "struct S { float f[65536]; };\nuniform S s[65536];\nuniform float after;\n"
+    declared = declarations_of(text, Stage.FRAGMENT)
+    assert len(declared.uniforms) == MAX_FLATTENED
+    assert list(declared.uniforms)[-1] == "s[0].f[65535]"
 
 
 def _repository_shaders() -> list[tuple[Stage, Path]]:

@@ -21,7 +21,9 @@ from shaderlab.glsl.types import GLSLType, Variable, type_from_name
 # Only the non-default interpolations are kept: Mesa rejects a link where one side spells out
 # "smooth" and the other leaves it implicit.
 _INTERPOLATION = ("flat", "noperspective")
-_MAX_FLATTENED = 1 << 16  # names one declaration may expand to: a uniform array is no bigger in GL
+# Names one shader's declarations may expand to: GL has no room for more uniforms (4,096 vec4s at
+# most), and a hostile ``uniform S s[65536]`` of a struct of arrays must not take the memory.
+MAX_FLATTENED = 1 << 16
 
 
 @dataclass(frozen=True)
@@ -41,6 +43,7 @@ def declarations_of(text: str, stage: Stage, used: Iterable[str] = ()) -> Declar
     """The Declarations of source ``text`` of ``stage``; ``used``: the globals its code refers to."""
     scanned = scan(text)
     found: dict[str, dict[str, Variable]] = {"uniform": {}, "in": {}, "out": {}}
+    budget = [MAX_FLATTENED]
     for declaration in scanned.declarations:
         direction = declaration.direction(stage)
         if declaration.is_block or direction not in found or declaration.name.startswith("gl_"):
@@ -52,7 +55,7 @@ def declarations_of(text: str, stage: Stage, used: Iterable[str] = ()) -> Declar
             implicit = implicit_size(stage, direction, scanned.defaults)
             array_size = str(implicit) + array_size if implicit is not None else array_size
         for name, glsl_type, size in _flatten(declaration.name, declaration.type_name, array_size, scanned,
-                                              expand_arrays=direction == "uniform", depth=0):
+                                              budget, expand_arrays=direction == "uniform", depth=0):
             target[name] = Variable(name, glsl_type, size, declaration.location, interpolation)
     return Declarations(found["uniform"], found["in"], found["out"], frozenset(used))
 
@@ -95,21 +98,27 @@ def implicit_size(stage: Stage, direction: str, defaults: Iterable[tuple[str, tu
     return None
 
 
-def _flatten(name: str, type_name: str, array_size: str | None, scanned: Scan, *, expand_arrays: bool,
-             depth: int) -> list[tuple[str, GLSLType | None, int]]:
+def _flatten(name: str, type_name: str, array_size: str | None, scanned: Scan, budget: list[int], *,
+             expand_arrays: bool, depth: int) -> list[tuple[str, GLSLType | None, int]]:
     """GL's names for one variable: each struct member (of each element of an array of structs),
-    each element of a uniform array; an input or output array stays one name with its size."""
+    each element of a uniform array; an input or output array stays one name with its size.
+    ``budget``: the names left to make (MAX_FLATTENED for a whole shader)."""
+    if budget[0] <= 0:
+        return []
     sizes = _sizes(array_size, {**BUILTIN_CONSTANTS, **scanned.constants})
     size = sizes[0] if sizes else 1
     members = scanned.structs.get(type_name)
     if members is not None and len(sizes) <= 1 and depth <= len(scanned.structs):  # arrays of arrays: no GL names
-        bases = [f"{name}[{i}]" for i in range(min(size, _MAX_FLATTENED))] if sizes else [name]
+        bases = [f"{name}[{i}]" for i in range(min(size, budget[0]))] if sizes else [name]
         return [flat for base in bases for member in members
                 for flat in _flatten(f"{base}.{member.name}", member.type_name, member.array_size, scanned,
-                                     expand_arrays=expand_arrays, depth=depth + 1)]
+                                     budget, expand_arrays=expand_arrays, depth=depth + 1)]
     glsl_type = type_from_name(type_name) if len(sizes) <= 1 else None  # arrays of arrays: no GL type
     if size > 1 and expand_arrays:
-        return [(f"{name}[{i}]", glsl_type, 1) for i in range(min(size, _MAX_FLATTENED))]
+        count = min(size, budget[0])
+        budget[0] -= count
+        return [(f"{name}[{i}]", glsl_type, 1) for i in range(count)]
+    budget[0] -= 1
     return [(name, glsl_type, size)]
 
 
