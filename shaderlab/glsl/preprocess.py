@@ -18,12 +18,14 @@ from collections.abc import Mapping
 from typing import NamedTuple
 
 _DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(\w+)(.*)$")
+# A line that could change what is read (in a comment too: then the slow path blanks comments first).
+_ACTING = re.compile(r"^[ \t]*#[ \t]*(?:if|ifdef|ifndef|elif|else|endif|define|undef)\b", re.MULTILINE)
 _DEFINE = re.compile(r"^[ \t]*([A-Za-z_]\w*)(\(?)(.*)$", re.DOTALL)
 _VERSION = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?", re.MULTILINE)
 _EXPRESSION_TOKEN = re.compile(
     r"\s*(?:(?P<number>0[xX][0-9a-fA-F]+|\d+)[uU]?|(?P<name>[A-Za-z_]\w*)"
     r"|(?P<op>\|\||&&|==|!=|<=|>=|<<|>>|[-+*/%()<>!~&|^?:]))")
-_COMMENT = re.compile(r"//(?:\\\r?\n|[^\r\n])*|/\*.*?(?:\*/|\Z)", re.DOTALL)
+_COMMENT = re.compile(r"//[^\r\n\\]*(?:\\(?:\r\n|\n|\r)?[^\r\n\\]*)*|/\*.*?(?:\*/|\Z)", re.DOTALL)
 
 
 class Preprocessed(NamedTuple):
@@ -49,6 +51,8 @@ def predefined(text: str) -> dict[str, str]:
 def active_text(text: str) -> Preprocessed:
     """``text`` with untaken branches and directives blanked, and the macros in force at its end."""
     macros = predefined(text)
+    if _ACTING.search(text) is None:  # most shaders: nothing to decide, the text is as it is
+        return Preprocessed(text, macros)
     text = _COMMENT.sub(_blank, text)  # a directive inside a comment is none
     # One frame per open conditional: (this branch is taken, some branch of it was taken,
     # the enclosing text is live).

@@ -20,14 +20,14 @@ import re
 from collections.abc import Iterator, Mapping, Sequence
 from typing import NamedTuple
 
-from shaderlab.glsl.preprocess import active_text, evaluate
 from shaderlab.glsl.stages import Stage
 
 # One alternative per token kind; whitespace and newlines are matched so positions stay exact.
 _TOKEN = re.compile(
     r"(?P<newline>\r\n|\n|\r)"
     r"|(?P<space>[ \t\f\v]+)"
-    r"|(?P<line_comment>//(?:\\(?:\r\n|\n|\r)|[^\r\n])*)"  # a backslash-newline continues it
+    # A backslash-newline continues a line comment (the loop unrolled: runs without a backslash).
+    r"|(?P<line_comment>//[^\r\n\\]*(?:\\(?:\r\n|\n|\r)?[^\r\n\\]*)*)"
     r"|(?P<block_comment>/\*.*?(?:\*/|\Z))"
     r"|(?P<ident>[A-Za-z_][A-Za-z_0-9]*)"
     r"|(?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?[A-Za-z]*)"
@@ -135,9 +135,12 @@ def scan(text: str) -> Scan:
     """The globals of ``text`` after preprocessing (shaderlab.glsl.preprocess): the branches of
     ``#if`` not taken are not read, and an object-like macro reads as what it stands for
     (``layout(location = COLOR)`` with ``#define COLOR 3``, ``uniform Light lights[LIGHTS]``)."""
+    # Imported here: lint's rule families import this module at start-up for its types alone.
+    from shaderlab.glsl.preprocess import active_text
+
     active = active_text(text)
     tokens = tokenize(active.text)
-    macros = {name: body for name, body in active.macros.items() if body != "\0"}
+    macros = {name: body for name, body in active.macros.items() if body != "\0" and name in active.text}
     if macros:
         tokens = _expand_macros(tokens, macros)
     found = Scan([], {}, {}, [])
@@ -202,6 +205,7 @@ def _struct_members(body: Sequence[Token]) -> tuple[Member, ...]:
 
 def _constant(statement: Sequence[Token], constants: dict[str, str]) -> None:
     """``const int N = 4;`` (or an expression of earlier constants): N's value."""
+    from shaderlab.glsl.preprocess import evaluate  # see scan
     texts = [t.text for t in statement]
     equals = texts.index("=") if "=" in texts else 0
     if equals < 3 or "const" not in texts[:equals] or texts[equals - 2] not in ("int", "uint") \
