@@ -1,16 +1,23 @@
-"""Global interface declarations of a GLSL file, and the vertex -> fragment interface check.
+"""The one parser of a GLSL file's global declarations: lint, reflection and the checker all read
+them here (shaderlab.glsl.declarations names them as GL does for the checker).
 
 A small tokenizer (identifiers, numbers, punctuation; comments and preprocessor lines skipped, so
 ``#version`` and a commented-out ``in vec3 x;`` are not declarations), then a parser of the
-statements at brace depth 0. Function bodies and struct bodies are skipped; an interface block
-(``out Block { vec3 n; } name;``) becomes one Declaration with its members. Between stages
-blocks are matched by block name, as GLSL does; loose variables by location when both sides
-declare one, else by name.
+statements at brace depth 0. scan first preprocesses as glslang would (shaderlab.glsl.preprocess:
+the branches of ``#if`` not taken are not read, object-like macros are expanded), so it reads the
+text the compiler reads, at the file's own lines and columns. Function bodies are skipped; struct
+definitions are kept by name with their members; a global ``const int`` keeps its value (array
+sizes use it); an interface block (``out Block { vec3 n; } name;``) becomes one Declaration with
+its members. Between stages blocks are matched by block name, as GLSL does; loose variables by
+location when both sides declare one, else by name.
+
+Known limits: function-like macros and token pasting (``##``) are not expanded; a declaration
+made by one reads with the macro's name as written.
 """
 from __future__ import annotations
 
 import re
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from typing import NamedTuple
 
 from shaderlab.glsl.stages import Stage
@@ -19,7 +26,8 @@ from shaderlab.glsl.stages import Stage
 _TOKEN = re.compile(
     r"(?P<newline>\r\n|\n|\r)"
     r"|(?P<space>[ \t\f\v]+)"
-    r"|(?P<line_comment>//[^\r\n]*)"
+    # A backslash-newline continues a line comment (the loop unrolled: runs without a backslash).
+    r"|(?P<line_comment>//[^\r\n\\]*(?:\\(?:\r\n|\n|\r)?[^\r\n\\]*)*)"
     r"|(?P<block_comment>/\*.*?(?:\*/|\Z))"
     r"|(?P<ident>[A-Za-z_][A-Za-z_0-9]*)"
     r"|(?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?[A-Za-z]*)"
@@ -56,13 +64,13 @@ def tokenize(text: str) -> list[Token]:
             in_directive = in_directive and continued
             line, line_start, at_line_start = line + 1, match.end(), True
             continue
-        if kind == "block_comment":
+        if kind in ("block_comment", "line_comment") and "\n" in value:
             newlines = value.count("\n")
             if newlines:
                 line += newlines
                 line_start = match.start() + value.rindex("\n") + 1
             continue
-        if kind in ("space", "line_comment"):
+        if kind in ("space", "line_comment", "block_comment"):
             continue
         if at_line_start and value == "#":
             in_directive = True
@@ -106,24 +114,106 @@ class Declaration(NamedTuple):
         return self.type_name + (f"[{self.array_size}]" if self.array_size is not None else "")
 
 
-def scan_declarations(text: str) -> list[Declaration]:
-    """The global declarations of ``text``; a name ``#define``d as a whole number reads as that
-    number, as the preprocessor would make it (``layout(location = COLOR)`` with ``#define COLOR 3``)."""
-    numbers = dict(_INTEGER_DEFINE.findall(text))
-    tokens = tokenize(text)
-    if numbers:
-        tokens = [t._replace(text=numbers[t.text]) if t.text in numbers else t for t in tokens]
-    return list(_declarations(tokens))
+class Member(NamedTuple):
+    """A member of a struct: its type as written, its name, its array size as written."""
+
+    type_name: str
+    name: str
+    array_size: str | None = None
 
 
-_INTEGER_DEFINE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)[ \t]+(\d+)[ \t]*(?://.*)?$", re.MULTILINE)
+class Scan(NamedTuple):
+    """What the scanner reads of one file's globals (shaderlab.glsl.declarations flattens it)."""
+
+    declarations: list[Declaration]  # in/out/uniform variables and interface blocks, in order
+    structs: dict[str, tuple[Member, ...]]  # struct name -> its members
+    constants: dict[str, str]  # a global ``const int`` (or uint) -> its value, when a whole number
+    defaults: list[tuple[str, tuple[str, ...]]]  # qualifiers alone: ``layout(triangles) in;``
 
 
-def _declarations(tokens: Sequence[Token]) -> Iterator[Declaration]:
+def scan(text: str) -> Scan:
+    """The globals of ``text`` after preprocessing (shaderlab.glsl.preprocess): the branches of
+    ``#if`` not taken are not read, and an object-like macro reads as what it stands for
+    (``layout(location = COLOR)`` with ``#define COLOR 3``, ``uniform Light lights[LIGHTS]``)."""
+    # Imported here: lint's rule families import this module at start-up for its types alone.
+    from shaderlab.glsl.preprocess import active_text
+
+    active = active_text(text)
+    tokens = tokenize(active.text)
+    macros = {name: body for name, body in active.macros.items() if body != "\0" and name in active.text}
+    if macros:
+        tokens = _expand_macros(tokens, macros)
+    found = Scan([], {}, {}, [])
     for statement, body in _statements(tokens):
-        declared = _parse_statement(statement, body)
+        declared = _parse_statement(statement, body, found.structs)
         if declared is not None:
-            yield from declared
+            found.declarations.extend(declared)
+        elif body is not None and statement and statement[0].text == "struct" and len(statement) > 1:
+            found.structs[statement[1].text] = _struct_members(body)
+        elif body is None and statement:
+            qualifiers, index = _parse_qualifiers(statement)
+            if index >= len(statement) and qualifiers.storage is not None:
+                found.defaults.append((qualifiers.storage, qualifiers.words))
+            else:
+                _constant(statement, found.constants)
+    return found
+
+
+def scan_declarations(text: str) -> list[Declaration]:
+    """The global ``in``/``out``/``uniform`` declarations of ``text`` (see scan)."""
+    return scan(text).declarations
+
+
+_MAX_MACRO_DEPTH = 16
+# Tokens macros may add to one file: a "macro bomb" (each macro ten of the one before) would
+# otherwise take the scanner's memory; beyond it a macro stays as written.
+MAX_EXPANDED_TOKENS = 1 << 16
+
+
+def _expand_macros(tokens: Sequence[Token], macros: Mapping[str, str]) -> list[Token]:
+    """Each macro token replaced by the tokens of its body, at the macro's position."""
+    bodies = {name: tokenize(body) for name, body in macros.items()}
+    return _expanded(tokens, bodies, frozenset(), [MAX_EXPANDED_TOKENS])
+
+
+def _expanded(tokens: Sequence[Token], bodies: Mapping[str, list[Token]], outer: frozenset[str],
+              budget: list[int]) -> list[Token]:
+    """``outer``: the macros being expanded, which stay as written inside themselves (as in C)."""
+    result: list[Token] = []
+    for token in tokens:
+        body = bodies.get(token.text) if token.kind == "ident" and token.text not in outer else None
+        if body is None or len(outer) >= _MAX_MACRO_DEPTH or budget[0] <= 0:
+            result.append(token)
+            continue
+        budget[0] -= len(body)
+        inner = [t._replace(line=token.line, column=token.column) for t in body]
+        result.extend(_expanded(inner, bodies, outer | {token.text}, budget))
+    return result
+
+
+def _struct_members(body: Sequence[Token]) -> tuple[Member, ...]:
+    members: list[Member] = []
+    for statement, _body in _statements(body):
+        _, start = _parse_qualifiers(statement)
+        if start >= len(statement) or statement[start].kind != "ident":
+            continue
+        type_array, after = _array_suffix(statement, start + 1)
+        for name, array in _declarators(statement, after):
+            members.append(Member(statement[start].text, name.text, array if array is not None else type_array))
+    return tuple(members)
+
+
+def _constant(statement: Sequence[Token], constants: dict[str, str]) -> None:
+    """``const int N = 4;`` (or an expression of earlier constants): N's value."""
+    from shaderlab.glsl.preprocess import evaluate  # see scan
+    texts = [t.text for t in statement]
+    equals = texts.index("=") if "=" in texts else 0
+    if equals < 3 or "const" not in texts[:equals] or texts[equals - 2] not in ("int", "uint") \
+            or statement[equals - 1].kind != "ident":
+        return
+    value = evaluate(" ".join(texts[equals + 1:]), constants)
+    if value is not None:
+        constants[texts[equals - 1]] = str(value)
 
 
 def _statements(tokens: Sequence[Token]) -> Iterator[tuple[list[Token], list[Token] | None]]:
@@ -215,18 +305,25 @@ def _layout_location(tokens: Sequence[Token]) -> int | None:
     return None
 
 
-def _parse_statement(statement: list[Token], body: list[Token] | None) -> list[Declaration] | None:
+def _parse_statement(statement: list[Token], body: list[Token] | None,
+                     structs: dict[str, tuple[Member, ...]]) -> list[Declaration] | None:
     qualifiers, index = _parse_qualifiers(statement)
     if qualifiers.storage not in INTERFACE_STORAGE or index >= len(statement):
         return None
-    if body is not None:
+    type_name = statement[index].text
+    if body is not None and type_name == "struct":
+        # uniform struct S { ... } s;  (or an anonymous struct): a variable of a struct type.
+        named = index + 2 < len(statement) and statement[index + 1].kind == statement[index + 2].kind == "ident"
+        type_name = statement[index + 1].text if named else f"struct@{statement[index].line}:{statement[index].column}"
+        structs[type_name] = _struct_members(body)
+        index += 1 if named else 0
+    elif body is not None:
         return [_parse_block(statement, index, body, qualifiers)]
-    type_token = statement[index]
-    if type_token.kind != "ident":
+    elif statement[index].kind != "ident":
         return None
     type_array, after = _array_suffix(statement, index + 1)
     return [
-        Declaration(qualifiers.storage, type_token.text, name.text, name.line, name.column,
+        Declaration(qualifiers.storage, type_name, name.text, name.line, name.column,
                     array if array is not None else type_array, qualifiers.location,
                     qualifiers.interpolation, qualifiers.words)
         for name, array in _declarators(statement, after)
