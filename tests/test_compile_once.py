@@ -67,7 +67,14 @@ def forks(monkeypatch: pytest.MonkeyPatch) -> list[str]:
         started.append("gpu" if options.get("own_group", True) else "compile")
         return real(work, limits, **options)  # type: ignore[arg-type]
 
+    def spawned(pid: int, read_fd: int, limits: fork.Limits) -> fork.Child:
+        # a process holding a GL context (an in-process test before) starts its GPU child fresh
+        started.append("gpu")
+        return real_adopt(pid, read_fd, limits)
+
+    real_adopt = fork.adopt
     monkeypatch.setattr(fork, "start", counting)
+    monkeypatch.setattr(fork, "adopt", spawned)
     return started
 
 

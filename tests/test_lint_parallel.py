@@ -126,8 +126,10 @@ def test_symbol_tables_prepared_before_forking_are_the_declared_known_versions()
     sources = [b"#version 330 core\nvoid main() {}", b"  #  version 150\n", b"void main() {}",
                b"// a comment\n#version 300 es\nprecision mediump float;", b"#version 999\n",
                b"#version 460 compatibility\n"]
-    assert symbol_table_versions(sources) == {(330, "core"), (150, "core"), (100, ""),
+    # a file without #version is GLSL 1.10 unless it speaks ES (shaderlab.compile.options)
+    assert symbol_table_versions(sources) == {(330, "core"), (150, "core"), (110, ""),
                                               (300, "es"), (460, "compatibility")}
+    assert symbol_table_versions([b"precision mediump float;\nvoid main() {}"]) == {(100, "")}
 
 
 def test_an_error_every_file_raises_in_its_child_is_raised_as_it_was(tmp_path: Path) -> None:

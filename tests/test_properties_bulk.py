@@ -11,7 +11,10 @@ import pytest
 
 from shaderlab.compare.expect import expectations
 from shaderlab.compile import declare, find_compiler, reflect
+from shaderlab.execute.bind import bind_stage
 from shaderlab.execute.job import ExecuteJob
+from shaderlab.execute.passthrough import fragment_inputs
+from shaderlab.glsl.stages import Stage
 from shaderlab.properties import bulk
 from shaderlab.properties.checks import PROPERTIES
 from shaderlab.properties.generate import draw_examples
@@ -33,8 +36,13 @@ def _evaluator(spec_path: Path, name: str, shader: Path | None = None) -> Evalua
     compiler = find_compiler()
     declared = declare(compiler, stage, path)
     active = reflect(compiler, [(stage, path)]).uniforms
-    job = ExecuteJob(str(path), path.read_text(encoding="utf-8"), None, 0)  # type: ignore[arg-type]
-    helpers = expectations(spec, spec.model, build_cases(spec, 1, 0)).model_inputs if spec.model is not None else ()
+    table = build_cases(spec, 1, 0)
+    helpers = expectations(spec, spec.model, table).model_inputs if spec.model is not None else ()
+    # The fragment inputs the generated vertex shader feeds, as the checker sends them to its child.
+    text = path.read_text(encoding="utf-8")
+    binding = bind_stage(spec, stage, path.name, declared, active, declared.used_inputs(), table, helpers)
+    feed = fragment_inputs(text, binding.inputs, binding.input_vars) if stage is Stage.FRAGMENT else None
+    job = ExecuteJob(str(path), text, binding, 0, feed)
     return Evaluator(PropertyJob(spec, job, declared, tuple(active), tuple(declared.used_inputs()), helpers))
 
 

@@ -23,7 +23,7 @@ import pytest
 from shaderlab.errors import SpecError
 from shaderlab.sandbox import worker as worker_module
 from shaderlab.sandbox.job import ChildFailure, run_isolated
-from shaderlab.sandbox.worker import Worker, Workers
+from shaderlab.sandbox.worker import Worker
 
 ROOT = Path(__file__).resolve().parent.parent
 WAIT_SECONDS = 60.0  # how long to wait for a state that normally comes in well under a second
@@ -144,9 +144,15 @@ def test_a_worker_whose_data_grew_is_replaced_after_its_job(monkeypatch: pytest.
 
 
 def test_a_pool_runs_a_job_that_does_not_pickle_as_a_child_of_its_own() -> None:
-    with Workers(1) as pool:
-        pool.start()
-        assert pool.run(lambda: 6 * 7, ()) == 42
+    # In a process of its own: one that made a GL context (other tests here) spawns its children
+    # instead of forking them, and a spawned child can only get a job that pickles.
+    script = ("from shaderlab.sandbox.worker import Workers\n"
+              "with Workers(1) as pool:\n"
+              "    pool.start()\n"
+              "    print(pool.run(lambda: 6 * 7, ()))\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=WAIT_SECONDS,
+                          check=False, cwd=ROOT)
+    assert done.stdout.strip() == "42", done.stderr
 
 
 def test_an_interrupted_wait_ends_the_job(worker: Worker) -> None:
@@ -260,6 +266,7 @@ def test_reset_worker_leaves_the_context_as_a_fresh_one(gl_context: Any) -> None
     vec4 = type_from_name("vec4")
     assert vec4 is not None
     shader = ShaderSource(Stage.FRAGMENT, TINTED, "tinted.frag")
+    reset_worker()  # the programs earlier tests in this process left
     run_fragment(shader, {"varyingColor": np.ones((2, 4), np.float32)}, [Variable("varyingColor", vec4)],
                  [Variable("fragColor", vec4)], [{"tint": np.zeros(4, np.float32)}])
     assert len(PROGRAMS) == 1
