@@ -1,4 +1,5 @@
-"""Shared fixtures. ``gl_context``: the process's real llvmpipe context, checked clean after each test."""
+"""Shared fixtures. ``gl_context``: the process's real llvmpipe context, checked clean after each test;
+``library_compiler``: glslang with the wheel's library, the in-process backend."""
 from __future__ import annotations
 
 import os
@@ -7,6 +8,7 @@ from collections.abc import Iterator
 import moderngl
 import pytest
 
+from shaderlab.compile import Compiler, find_compiler
 from shaderlab.execute import get_context
 
 pytest_plugins = ("pytester",)
@@ -14,6 +16,14 @@ pytest_plugins = ("pytester",)
 # lint's cache of findings stays out of the other tests (they lint the same files again and again,
 # and some count glslang's work); tests/test_lint_cache.py turns it on where it tests it.
 os.environ.setdefault("SHADERLAB_NO_CACHE", "1")
+
+
+@pytest.fixture(scope="session")
+def library_compiler() -> Compiler:
+    found = find_compiler()
+    if found.library is None:
+        pytest.fail(f"the wheel's libglslang is not found next to {found.path}")
+    return found
 
 
 @pytest.fixture(scope="session")

@@ -20,7 +20,6 @@ from shaderlab.compile import (
     Program,
     compile_for_check,
     compile_shaders,
-    find_compiler,
     libglslang,
     memo,
     reflect,
@@ -42,11 +41,8 @@ NO_PROPERTIES = CheckOptions(examples=0)
 
 
 @pytest.fixture(scope="module")
-def compiler() -> Compiler:
-    found = find_compiler()
-    if found.library is None:
-        pytest.fail(f"the wheel's libglslang is not found next to {found.path}")
-    return found
+def compiler(library_compiler: Compiler) -> Compiler:
+    return library_compiler
 
 
 @pytest.fixture(autouse=True)

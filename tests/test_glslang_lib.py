@@ -86,14 +86,6 @@ TRICKY: dict[str, str] = {
 
 
 @pytest.fixture(scope="module")
-def library_compiler() -> Compiler:
-    compiler = find_compiler()
-    if compiler.library is None:
-        pytest.fail(f"the wheel's libglslang is not found next to {compiler.path}")
-    return compiler
-
-
-@pytest.fixture(scope="module")
 def process_compiler(library_compiler: Compiler) -> Compiler:
     return library_compiler._replace(library=None)
 

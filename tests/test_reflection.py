@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from test_glslang_lib import CORPORA, TRICKY, shader_files
 
-from shaderlab.compile import CompileFailed, Compiler, find_compiler, reflect
+from shaderlab.compile import CompileFailed, Compiler, reflect
 from shaderlab.compile.inprocess import reflect_in_process
 from shaderlab.compile.process import reflect_with_process
 from shaderlab.glsl.stages import Stage
@@ -19,11 +19,8 @@ Outcome = tuple[str, Reflection | list[object]]
 
 
 @pytest.fixture(scope="module")
-def compiler() -> Compiler:
-    found = find_compiler()
-    if found.library is None:
-        pytest.fail(f"the wheel's libglslang is not found next to {found.path}")
-    return found
+def compiler(library_compiler: Compiler) -> Compiler:
+    return library_compiler
 
 
 def _outcome(reflector: object, compiler: Compiler, program: list[tuple[Stage, Path]]) -> Outcome | None:

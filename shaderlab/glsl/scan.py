@@ -191,16 +191,20 @@ def _expanded(tokens: Sequence[Token], bodies: Mapping[str, list[Token]], outer:
     return result
 
 
-def _struct_members(body: Sequence[Token]) -> tuple[Member, ...]:
-    members: list[Member] = []
+def _members(body: Sequence[Token]) -> Iterator[tuple[_Qualifiers, Token, Token, str | None]]:
+    """Each member of a struct's or a block's body: its qualifiers, type, name and array size
+    (the declarator's own, else the type's: ``vec3[2] a`` and ``vec3 a[2]`` alike)."""
     for statement, _body in _statements(body):
-        _, start = _parse_qualifiers(statement)
+        qualifiers, start = _parse_qualifiers(statement)
         if start >= len(statement) or statement[start].kind != "ident":
             continue
         type_array, after = _array_suffix(statement, start + 1)
         for name, array in _declarators(statement, after):
-            members.append(Member(statement[start].text, name.text, array if array is not None else type_array))
-    return tuple(members)
+            yield qualifiers, statement[start], name, array if array is not None else type_array
+
+
+def _struct_members(body: Sequence[Token]) -> tuple[Member, ...]:
+    return tuple(Member(type_token.text, name.text, array) for _, type_token, name, array in _members(body))
 
 
 def _constant(statement: Sequence[Token], constants: dict[str, str]) -> None:
@@ -336,18 +340,10 @@ def _parse_block(
     block = statement[index]
     instance = statement[index + 1] if index + 1 < len(statement) else None
     array, _ = _array_suffix(statement, index + 2)
-    members = []
-    for member_statement, _body in _statements(body):
-        member_qualifiers, start = _parse_qualifiers(member_statement)
-        if start >= len(member_statement) or member_statement[start].kind != "ident":
-            continue
-        type_array, after = _array_suffix(member_statement, start + 1)
-        for member, member_array in _declarators(member_statement, after):
-            members.append(Declaration(
-                qualifiers.storage or "", member_statement[start].text, member.text, member.line,
-                member.column, member_array if member_array is not None else type_array,
-                member_qualifiers.location, member_qualifiers.interpolation or qualifiers.interpolation,
-                member_qualifiers.words))
+    members = [Declaration(qualifiers.storage or "", type_token.text, member.text, member.line, member.column,
+                           array, member_qualifiers.location,
+                           member_qualifiers.interpolation or qualifiers.interpolation, member_qualifiers.words)
+               for member_qualifiers, type_token, member, array in _members(body)]
     name = instance.text if instance is not None and instance.kind == "ident" else ""
     return Declaration(qualifiers.storage or "", block.text, name, block.line, block.column, array,
                        qualifiers.location, qualifiers.interpolation, qualifiers.words, tuple(members))
