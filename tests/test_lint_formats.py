@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -137,3 +139,16 @@ def test_every_format_from_the_command(
         json.loads(text)
     if name == "junit":
         ET.fromstring(text)
+
+
+def test_glslang_printing_its_built_ins_leaves_a_json_report_whole(tmp_path: Path) -> None:
+    # A compute shader without #version: glslang cannot build that stage's built-ins and prints
+    # them, with "Unable to parse built-ins", on its standard output.
+    (tmp_path / "kernel.comp").write_text("__kernel void templateKernel(__global int* a) {}\n")
+    (tmp_path / "ok.frag").write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n")
+    done = subprocess.run([sys.executable, "-m", "shaderlab", "lint", "--no-cache", "--format", "json",
+                           str(tmp_path)], capture_output=True, text=True, check=False, timeout=120)
+    report = json.loads(done.stdout)
+    assert done.returncode == 1
+    assert {d["code"] for d in report["diagnostics"] if d["path"].endswith("kernel.comp")} >= {"GL001"}
+    assert "built-ins" not in done.stdout + done.stderr

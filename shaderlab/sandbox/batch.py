@@ -55,9 +55,13 @@ def _sending(compute: Callable[[], Any], count: int) -> Callable[[], bytes]:
         import gc
 
         _siblings = count
-        # What the library prints when it fails (std::bad_alloc at the data limit) is not the
-        # user's to read: the parent redoes the work and reports it in one line.
+        # What the library prints when it fails (std::bad_alloc at the data limit on stderr;
+        # "Unable to parse built-ins" and the built-ins' text on stdout, for a stage its version
+        # lacks) is not the user's to read, and on stdout it would corrupt a JSON or SARIF
+        # report: the parent reports what failed, in one line. (Reflection's dump captures fd 1
+        # for itself while it runs.)
         null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
         os.dup2(null, 2)
         os.close(null)
         # The child lives for one batch and ends with os._exit: collecting its cyclic garbage
