@@ -1,8 +1,9 @@
 """Dead interface: declared globals the code never uses, and outputs not written (SL301-SL305).
 
-glslang's reflection (``-l -q``) lists only active variables; the AST's Linker Objects list has
-every declared one, and the function bodies show every use. Uses count statically (a use in a
-function main never calls still counts): the rules flag what no code mentions at all.
+glslang's reflection (``-l -q``) lists only active variables; the declaration scanner
+(shaderlab.glsl.scan, the one parser of declarations) has every declared one, and the AST's
+function bodies show every use. Uses count statically (a use in a function main never calls
+still counts): the rules flag what no code mentions at all.
 """
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from collections.abc import Iterable, Iterator
 
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.ast import Node, ShaderAST
+from shaderlab.glsl.scan import Declaration
 from shaderlab.glsl.stages import STAGE_LABEL, Stage
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import PRE_RASTER
@@ -19,13 +21,15 @@ from shaderlab.lint.rules.capture import placeholder, xfb_captured
 from shaderlab.lint.rules.writes import used_names, written
 
 
-def declared(ast: ShaderAST, storage: str) -> Iterator[Node]:
-    for node in ast.linker_objects:
-        name = node.name or ""
-        if name.startswith(("gl_", "anon@")) or "block{" in node.type:
+def declared(context: FileContext, storage: str) -> Iterator[Declaration]:
+    """The file's global variables of ``storage`` ("in", "out", "uniform"; the old ``attribute``
+    and ``varying`` spellings resolved for its stage), blocks and built-ins left out."""
+    stage = context.file.stage
+    for declaration in context.file.declarations:
+        if declaration.is_block or not declaration.name or declaration.name.startswith("gl_"):
             continue
-        if node.storage == storage:
-            yield node
+        if declaration.direction(stage) == storage:
+            yield declaration
 
 
 class _Unused(AstRule):
@@ -36,9 +40,9 @@ class _Unused(AstRule):
         ast = context.ast
         assert ast is not None
         used = used_names(ast) | self.used_elsewhere(context)
-        for node in declared(ast, self.storage):
+        for node in declared(context, self.storage):
             if node.name not in used:
-                line, _ = declaration_line(context, node.name or "")
+                line, _ = declaration_line(context, node.name)
                 yield self.diagnostic(context, line, f"{self.what} '{node.name}' is declared but "
                                       "never used", node.name)
 
@@ -106,9 +110,9 @@ class UnusedOutput(_Unused):
         ast = context.ast
         assert ast is not None
         done = set().union(*(written(ast, f) for f in ast.functions.values()))
-        for node in declared(ast, "out"):
+        for node in declared(context, "out"):
             if node.name not in done:
-                line, _ = declaration_line(context, node.name or "")
+                line, _ = declaration_line(context, node.name)
                 yield self.diagnostic(context, line, f"output '{node.name}' is declared but never "
                                       "written", node.name)
 
@@ -251,7 +255,7 @@ class OutputNotAlwaysWritten(AstRule):
         fall, exits = Paths(ast).block(body.children, frozenset())
         ends = ([(None, fall)] if fall is not None else []) + exits
         anywhere = written(ast, main) if main is not None else set()
-        outputs = [n.name for n in declared(ast, "out") if n.name] + \
+        outputs = [n.name for n in declared(context, "out")] + \
             [n for n in ("gl_FragColor", "gl_FragData") if n in anywhere]
         for name in outputs:
             if name not in anywhere:
