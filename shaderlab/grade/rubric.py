@@ -115,8 +115,8 @@ def _part(ctx: _Context, raw: Any, line: int, default_timeout: float) -> Part:
     name = raw.get("name")
     if not isinstance(name, str) or not name.strip():
         raise ctx.error("a part needs a 'name'", raw.line, "name: Phong fragment shader")
-    specs = _specs(ctx, raw)
-    files = _files(ctx, raw, specs)
+    specs, judged = _specs(ctx, raw)
+    files = _files(ctx, raw, judged)
     points = raw.get("points")
     if isinstance(points, bool) or not isinstance(points, (int, float)) or not math.isfinite(points) or points <= 0:
         raise ctx.error(f"part '{name}': points must be a number > 0", raw.line_of("points"), "points: 10")
@@ -124,10 +124,12 @@ def _part(ctx: _Context, raw: Any, line: int, default_timeout: float) -> Part:
                 credit=_choice(ctx, raw, "credit", CREDIT_MODES, "fraction"),
                 visibility=_choice(ctx, raw, "visibility", VISIBILITIES, "visible"),
                 lint=_lint(ctx, raw), timeout=_positive(ctx, raw, "timeout", default_timeout, MAX_TIMEOUT_S),
-                solution=_solution(ctx, raw, specs))
+                solution=_solution(ctx, raw, judged))
 
 
-def _specs(ctx: _Context, raw: LineDict) -> tuple[Path, ...]:
+def _specs(ctx: _Context, raw: LineDict) -> tuple[tuple[Path, ...], set[Stage]]:
+    """The part's spec files, each loaded once (a bad spec is the instructor's to fix before
+    anyone is graded), and the stages they judge."""
     from shaderlab.spec import load_spec
 
     if ("spec" in raw) == ("specs" in raw):
@@ -140,31 +142,34 @@ def _specs(ctx: _Context, raw: LineDict) -> tuple[Path, ...]:
         raise ctx.error(f"'{key}' must be {'a spec file' if key == 'spec' else 'a list of spec files'}",
                         raw.line_of(key))
     paths = []
+    judged: set[Stage] = set()
     for name in names:
         path = (ctx.path.parent / name).resolve()
         if not path.is_file():
             raise ctx.error(f"spec file not found: {name}", raw.line_of(key), "paths are relative to the rubric")
-        load_spec(path)  # a bad spec is the instructor's to fix before anyone is graded
+        judged.update(load_spec(path).shaders)
         paths.append(path)
-    return tuple(paths)
+    return tuple(paths), judged
 
 
-def _files(ctx: _Context, raw: LineDict, specs: tuple[Path, ...]) -> dict[Stage, str]:
-    from shaderlab.spec import load_spec
+def _stage(ctx: _Context, key: str, name: Any, line: int) -> Stage:
+    """A stage named under ``key`` ("files", "solution")."""
+    try:
+        return parse_stage_name(name)
+    except ShaderlabError:
+        raise ctx.error(f"{key}: unknown stage '{name}'", line,
+                        close_match_hint(name, [s.value for s in (Stage.VERTEX, Stage.FRAGMENT)])) from None
 
+
+def _files(ctx: _Context, raw: LineDict, stages: set[Stage]) -> dict[Stage, str]:
     value = raw.get("files")
     line = raw.line_of("files")
     if not isinstance(value, LineDict) or not value:
         raise ctx.error("a part needs 'files': which submitted file plays which stage", line,
                         "files: {fragment: phong.frag}")
-    stages = {stage for spec in specs for stage in load_spec(spec).shaders}
     files: dict[Stage, str] = {}
     for stage_name, file_name in value.items():
-        try:
-            stage = parse_stage_name(stage_name)
-        except ShaderlabError:
-            raise ctx.error(f"files: unknown stage '{stage_name}'", value.line_of(stage_name),
-                            close_match_hint(stage_name, [s.value for s in (Stage.VERTEX, Stage.FRAGMENT)])) from None
+        stage = _stage(ctx, "files", stage_name, value.line_of(stage_name))
         if stage not in stages:
             raise ctx.error(f"files: the part's spec(s) have no {stage.value} stage", value.line_of(stage_name),
                             "expected one of: " + ", ".join(sorted(s.value for s in stages)))
@@ -172,11 +177,9 @@ def _files(ctx: _Context, raw: LineDict, specs: tuple[Path, ...]) -> dict[Stage,
     return files
 
 
-def _solution(ctx: _Context, raw: LineDict, specs: tuple[Path, ...]) -> dict[Stage, Path]:
+def _solution(ctx: _Context, raw: LineDict, judged: set[Stage]) -> dict[Stage, Path]:
     """``solution: {vertex: FILE}``: the instructor's shader for the stage the part leaves out, so
     its pictures can pair the student's stage with it (paths relative to the rubric)."""
-    from shaderlab.spec import load_spec
-
     value = raw.get("solution")
     if value is None:
         return {}
@@ -184,15 +187,10 @@ def _solution(ctx: _Context, raw: LineDict, specs: tuple[Path, ...]) -> dict[Sta
     if not isinstance(value, LineDict) or not value:
         raise ctx.error("'solution' must map a stage to the instructor's shader for it", line,
                         "solution: {vertex: solution.vert}")
-    judged = {stage for spec in specs for stage in load_spec(spec).shaders}
     solution: dict[Stage, Path] = {}
     for stage_name, file_name in value.items():
         where = value.line_of(stage_name)
-        try:
-            stage = parse_stage_name(stage_name)
-        except ShaderlabError:
-            raise ctx.error(f"solution: unknown stage '{stage_name}'", where,
-                            close_match_hint(stage_name, [s.value for s in (Stage.VERTEX, Stage.FRAGMENT)])) from None
+        stage = _stage(ctx, "solution", stage_name, where)
         if stage in judged:
             raise ctx.error(f"solution: the part's spec(s) judge the {stage.value} stage themselves", where,
                             "name the instructor's shader for the other stage")
