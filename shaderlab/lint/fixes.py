@@ -20,7 +20,7 @@ may make ``gl_FragColor`` a removed built-in, for instance: then it is not appli
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import NamedTuple
 
 from shaderlab.diagnostics import Diagnostic
@@ -273,26 +273,9 @@ def _first_argument(tokens: Sequence[Token], open_index: int) -> tuple[int, int]
     return None
 
 
-def _enclosing_call(tokens: Sequence[Token], index: int) -> str | None:
-    """The function whose argument list holds ``tokens[index]`` most closely."""
-    depth = 0
-    for back in range(index - 1, -1, -1):
-        text = tokens[back].text
-        if text in ")]":
-            depth += 1
-        elif text in "([":
-            if depth == 0:
-                before = tokens[back - 1] if back and text == "(" else None
-                return before.text if before is not None and before.kind == "ident" else None
-            depth -= 1
-        elif text in ";{}" and depth == 0:
-            return None
-    return None
-
-
-def _inside_call(tokens: Sequence[Token], index: int, names: Sequence[str]) -> bool:
-    """Whether ``tokens[index]`` is (within) an argument of a call to one of ``names``, through
-    arithmetic and parentheses but not through another call (``dot(vec3(n), l)`` is not)."""
+def _openers(tokens: Sequence[Token], index: int) -> Iterator[str | None]:
+    """The brackets around ``tokens[index]`` within its statement, innermost first: the name of
+    the function each ``(`` calls, None for a ``[`` or a parenthesis of grouping."""
     depth = 0
     for back in range(index - 1, -1, -1):
         text = tokens[back].text
@@ -303,9 +286,19 @@ def _inside_call(tokens: Sequence[Token], index: int, names: Sequence[str]) -> b
                 depth -= 1
                 continue
             before = tokens[back - 1] if back and text == "(" else None
-            if before is None or before.kind != "ident":
-                continue  # a parenthesis of grouping
-            return before.text in names
+            yield before.text if before is not None and before.kind == "ident" else None
         elif text in ";{}" and depth == 0:
-            return False
+            return
+
+
+def _enclosing_call(tokens: Sequence[Token], index: int) -> str | None:
+    """The function whose argument list holds ``tokens[index]`` most closely."""
+    return next(_openers(tokens, index), None)
+
+
+def _inside_call(tokens: Sequence[Token], index: int, names: Sequence[str]) -> bool:
+    """Whether ``tokens[index]`` is (within) an argument of a call to one of ``names``, through
+    arithmetic and parentheses but not through another call (``dot(vec3(n), l)`` is not)."""
+    called = next((name for name in _openers(tokens, index) if name is not None), None)
+    return called is not None and called in names
     return False
