@@ -1,5 +1,7 @@
-"""What the `shaderlab check` CLI tests share (test_check_cli.py, test_properties_cli.py)."""
+"""What the CLI tests share: `shaderlab check` and `shaderlab lint` in this process, and files to run them on."""
 from __future__ import annotations
+
+from pathlib import Path
 
 import pytest
 
@@ -12,3 +14,18 @@ def check(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str
     captured = capsys.readouterr()
     assert "Traceback" not in captured.out + captured.err
     return code, captured.out, captured.err
+
+
+def lint(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    """``shaderlab lint ARGS`` in this process: (exit code, stdout, stderr), never a traceback."""
+    code = main(["lint", *args])
+    captured = capsys.readouterr()
+    assert "Traceback" not in captured.out + captured.err
+    return code, captured.out, captured.err
+
+
+def write(folder: Path, files: dict[str, str]) -> None:
+    """Each of ``files`` (a path relative to ``folder``: its text) written, folders made."""
+    for name, text in files.items():
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
+        (folder / name).write_text(text)

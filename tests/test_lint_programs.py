@@ -6,8 +6,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from cli_helpers import lint, write
 
-from shaderlab.cli import main
 from shaderlab.glsl.stages import Stage, detect_stage, name_parts
 from shaderlab.lint.files import ShaderFile, group_programs
 
@@ -100,19 +100,6 @@ POST_WITH_SPARE = POST.replace("in vec2 uv;", "in vec2 uv;\nin vec2 spare;").rep
     "texture(image, uv)", "texture(image, uv + spare)")
 # Uses the vertex shader's uniform 'scale': declared in both stages, used in one.
 POST_SCALED = POST.replace("uniform sampler2D image;", "uniform sampler2D image;\nuniform float scale;")
-
-
-def write(folder: Path, files: dict[str, str]) -> None:
-    for name, text in files.items():
-        (folder / name).parent.mkdir(parents=True, exist_ok=True)
-        (folder / name).write_text(text)
-
-
-def lint(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
-    code = main(["lint", *args])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in out + err
-    return code, out, err
 
 
 @pytest.fixture(autouse=True)
