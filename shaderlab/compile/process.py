@@ -124,10 +124,19 @@ def _check_limits(compiler: Compiler, result: GlslangRun) -> None:
                         hint=hint)
 
 
+def split_by_default(files: Program) -> tuple[list[tuple[Stage, Path]], list[tuple[Stage, Path]]]:
+    """(the files read as glslangValidator reads them, those that need -d): one flag per
+    process, so unlinked files that differ run in separate processes."""
+    plain: list[tuple[Stage, Path]] = []
+    desktop: list[tuple[Stage, Path]] = []
+    for file in files:
+        (desktop if desktop_default_files([file[1]]) else plain).append(file)
+    return plain, desktop
+
+
 def desktop_flag(files: Sequence[tuple[Stage, Path]]) -> list[str]:
-    """``-d`` for a run whose files without #version are read as GLSL 1.10, not ES 1.00
-    (shaderlab.compile.options.default_version): one flag per process, so unlinked files that
-    differ run in separate processes, and a program's files share one default."""
+    """``-d`` for a program (or one file) whose files without #version are read as GLSL 1.10,
+    not ES 1.00 (shaderlab.compile.options.default_version): its files share one default."""
     return ["-d"] if desktop_default_files(path for _, path in files) else []
 
 
@@ -176,12 +185,13 @@ def check_with_processes(
     with options (``-D`` needs ``-l``: shaderlab.compile.options). The processes run in parallel.
     """
     plain = [single for single in singles if not group_options([single[1]], options)]
-    desktop = [single for single in plain if desktop_default_files([single[1]])]
-    batches = [*split_batch([s for s in plain if s not in desktop], _cores()), *split_batch(desktop, _cores())]
+    es, desktop = split_by_default(plain)
+    es_batches = split_batch(es, _cores())
+    batches = [*es_batches, *split_batch(desktop, _cores())]
     groups = [*batches, *([single] for single in singles if single not in plain), *programs]
     result: dict[Path, list[Diagnostic]] = {path: [] for group in groups for _, path in group}
     with _staged_many(groups) as all_names:
-        jobs = [[*desktop_flag(group), *names] if index < len(batches) else
+        jobs = [[*(["-d"] if index >= len(es_batches) else []), *names] if index < len(batches) else
                 ["-l", *desktop_flag(group), *group_options([path for _, path in group], options), *names]
                 for index, (group, names) in enumerate(zip(groups, all_names))]
         for index, (group, names, run) in enumerate(zip(groups, all_names, run_many(compiler, jobs))):
@@ -204,11 +214,11 @@ def ast_texts_with_processes(
         return {}
     plain = [f for f in files if not group_options([f[1]], options)]
     configured = [f for f in files if f not in plain]
-    desktop = [f for f in plain if desktop_default_files([f[1]])]
-    batches = [batch for batch in ([f for f in plain if f not in desktop], desktop) if batch]
+    es, desktop = split_by_default(plain)
+    batches = [batch for batch in (es, desktop) if batch]
     groups = [*batches, *([f] for f in configured)]
     with _staged_many(groups) as all_names:
-        jobs = [["-i", *desktop_flag(group), *names] if index < len(batches) else
+        jobs = [["-i", *(["-d"] if group is desktop else []), *names] if index < len(batches) else
                 ["-l", "-i", *desktop_flag(group), *group_options([group[0][1]], options), *names]
                 for index, (group, names) in enumerate(zip(groups, all_names))]
         texts: dict[Path, str] = {}
