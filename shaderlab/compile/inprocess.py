@@ -244,8 +244,8 @@ def prepare_symbol_tables(compiler: Compiler, sources: Iterable[bytes], wait: bo
     """Build glslang's built-in symbol tables here, for the versions ``sources`` declare, before
     forking children that compile them: otherwise each child builds its own (~25 ms each, the
     cost of a first compile). Only a fixed ``void main() {}`` is compiled in this process, never
-    a user's shader, so a crash stays isolated in the children. Tables that a background
-    preparation built already cost a trivial compile each."""
+    a user's shader, so a crash stays isolated in the children. Tables built already
+    (by a background preparation, or before an earlier fork) are not built again."""
     assert compiler.library is not None
     if wait:
         wait_for_background()
@@ -253,11 +253,12 @@ def prepare_symbol_tables(compiler: Compiler, sources: Iterable[bytes], wait: bo
 
 
 def prepare_tables(glslang: Glslang, sources: Iterable[bytes]) -> None:
-    """prepare_symbol_tables with the library loaded already; tables built earlier in this
-    process cost a trivial compile each (~1 ms), so a run asks again before every fork."""
-    for number, profile in sorted(symbol_table_versions(sources)):
+    """prepare_symbol_tables with the library loaded already, for the versions this process
+    has not built yet (a run asks before every fork)."""
+    for number, profile in sorted(symbol_table_versions(sources) - glslang.prepared):
         header = f"#version {number} {profile}".strip().encode() + b"\n"
         glslang.compile(Stage.VERTEX, header + b"void main() {}\n")
+        glslang.prepared.add((number, profile))
 
 
 def symbol_table_versions(sources: Iterable[bytes]) -> set[tuple[int, str]]:

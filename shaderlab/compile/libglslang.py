@@ -122,6 +122,9 @@ class Glslang:
             function.restype, function.argtypes = restype, argtypes
         if not self.lib.glslang_initialize_process():
             raise OSError(f"{path}: glslang_initialize_process failed")
+        # (version, profile) whose built-in symbol tables this process has built (they stay
+        # built for the process's life, and a forked child starts with them)
+        self.prepared: set[tuple[int, str]] = set()
 
     def compile(self, stage: Stage, source: bytes, ast: bool = False, version: int | None = None) -> ShaderLog:
         """One file on its own, as ``glslangValidator FILE`` compiles it (``-i`` with ``ast``:
