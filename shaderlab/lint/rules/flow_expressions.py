@@ -72,13 +72,15 @@ class Expressions:
 
     def add(self, node: Node, env: Env) -> Value:
         left, right = (self.value(c, env) for c in node.children)
-        return offset(left, right, left.join(right)._replace(constant=None, bound=None,
-                                                             kind=sum_kind(left.kind, right.kind)))
+        return offset(left, right, left.join(right)._replace(
+            constant=None, bound=None, kind=sum_kind(left.kind, right.kind),
+            cosine=_stays_cosine(left, right)))
 
     def subtract(self, node: Node, env: Env) -> Value:
         left, right = (self.value(c, env) for c in node.children)
         result = offset(left, right, left.join(right)._replace(
-            nonneg=False, constant=None, bound=None, kind=difference_kind(left.kind, right.kind)))
+            nonneg=False, constant=None, bound=None, kind=difference_kind(left.kind, right.kind),
+            cosine=_stays_cosine(left, right)))
         if left.toward or right.toward:
             toward = left.toward if not right.toward else -right.toward if not left.toward else 0
             return result._replace(toward=toward, kind=LIGHT if toward else result.kind)
@@ -208,6 +210,17 @@ class Expressions:
             self.report(UNNORMALIZED, node.line,
                         f"'{name}' is interpolated and used in {function}() without normalize(): "
                         f"interpolation shortens unit vectors (normalize it in the fragment stage)")
+
+
+def _stays_cosine(left: Value, right: Value) -> bool:
+    """A cosine offset by a constant (0.5 - dot(N, V)) is still one, bounded as offset() says;
+    one offset by a term of unknown size and sign is not (1.0 + g * g - 2.0 * g * dot(V, L), the
+    Henyey-Greenstein denominator, is >= 0 for |g| <= 1): its sign is not the cosine's."""
+    for mine, other in ((left, right), (right, left)):
+        if mine.cosine and mine.dot_line is not None and other.dot_line is None \
+                and other.constant is None:
+            return False
+    return (left.cosine and left.dot_line is not None) or (right.cosine and right.dot_line is not None)
 
 
 def _inverse_length(node: Node) -> bool:
