@@ -32,6 +32,7 @@ from shaderlab.lint.rules.flow_values import (
     Event,
     Value,
     constant_of,
+    is_normal_matrix_name,
     kind_of_name,
     union,
 )
@@ -222,7 +223,7 @@ class FlowPass(Expressions):
         if toward == 0 and node.is_vec3 and kind == LIGHT and storage != "temp" and not travel:
             toward = 1
         return Value(raw=raw, toward=toward, symbols=frozenset(name.split(".")),
-                     normal_matrix="norm" in own.lower(), kind=kind)
+                     normal_matrix=is_normal_matrix_name(own), kind=kind)
 
     def assign(self, node: Node, env: Env) -> Value:
         target, source = node.children[0], node.children[-1]

@@ -22,7 +22,7 @@ class Value(NamedTuple):  # a NamedTuple: _replace is several times faster than 
     toward: int = 0  # +1 points toward the light, -1 away, 0 unknown
     symbols: frozenset[str] = frozenset()
     normal_w1: bool = False  # vec4(<a normal>, 1.0)
-    normal_matrix: bool = False  # a name with "norm" in it, or transpose(inverse(m))
+    normal_matrix: bool = False  # named as one (is_normal_matrix_name), or transpose(inverse(m))
     constant: float | None = None
     bound: float | None = None  # |value| <= bound where known: 1 for a dot of unit vectors
     kind: str = ""  # POSITION, NORMAL, DIRECTION, LIGHT or "" (unknown)
@@ -84,6 +84,16 @@ def kind_of_name(name: str) -> str:
     if "light" in low or "lamp" in low:
         return LIGHT
     return DIRECTION if any(word in low for word in _DIRECTION_WORDS) else ""
+
+
+def is_normal_matrix_name(name: str) -> bool:
+    """A matrix whose name says it is a normal matrix or an inverse transpose: ``normalMatrix``,
+    ``NormMat``, ``worldIT`` / ``modelView_IT`` (Ogre's and other engines' suffix for one),
+    ``inverseTransposeWorld``."""
+    own = name.rsplit(".", 1)[-1]
+    low = own.lower().replace("_", "")
+    return ("norm" in low or "inversetranspose" in low or "invtrans" in low
+            or own.endswith("_IT") or (own.endswith("IT") and len(own) > 2 and own[-3].islower()))
 
 
 def mentions_light(symbols: Iterable[str]) -> bool:
