@@ -115,6 +115,7 @@ def _in_tmp(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     ("phong.vert.glsl", Stage.VERTEX), ("phong_frag.glsl", Stage.FRAGMENT),
     ("terrain_tcs.glsl", Stage.TESS_CONTROL), ("terrain_tes.glsl", Stage.TESS_EVALUATION),
     ("blur_cs.glsl", Stage.COMPUTE), ("shadow_gs.glsl", Stage.GEOMETRY),
+    ("bbox.geo.glsl", Stage.GEOMETRY),
 ])
 def test_every_stage_and_naming_convention_gives_the_stage(name: str, stage: Stage) -> None:
     assert detect_stage(Path(name), "") is stage
@@ -124,6 +125,38 @@ def test_a_name_without_a_stage_suffix_still_needs_one() -> None:
     assert name_parts("common.glsl") == ("common", None)
     assert name_parts("_vs.glsl") == ("_vs", None)  # nothing before the suffix: not a stage name
     assert name_parts("phong_vs.glsl") == ("phong", Stage.VERTEX)
+
+
+BOX_VERTEX = """#version 430
+in vec3 corner;
+out vec3 vCenter;
+void main() { vCenter = corner; }
+"""
+BOX_GEOMETRY = """#version 430
+layout(points) in;
+layout(points, max_vertices = 1) out;
+in vec3 vCenter[];
+flat out int boxId;
+void main() {
+    boxId = gl_PrimitiveIDIn;
+    gl_Position = vec4(vCenter[0], 1.0);
+    EmitVertex();
+}
+"""
+BOX_FRAGMENT = """#version 430
+flat in int boxId;
+out vec4 color;
+void main() { color = vec4(float(boxId)); }
+"""
+
+
+def test_a_geometry_stage_named_geo_glsl_is_linked_between_its_neighbours(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """With the geometry stage unknown, the vertex shader was linked straight to the fragment
+    shader: an input fed only by the geometry stage (SL101) and no gl_Position (SL304)."""
+    write(tmp_path, {"box.vert.glsl": BOX_VERTEX, "box.geo.glsl": BOX_GEOMETRY,
+                     "box.frag.glsl": BOX_FRAGMENT})
+    assert lint(capsys, ".") == (0, "3 files checked, no problems\n", "")
 
 
 def test_a_tessellated_program_lints_clean(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

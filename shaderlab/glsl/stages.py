@@ -61,7 +61,8 @@ SHARED_EXTENSIONS = (".cs",)
 NAME_SUFFIX_STAGE: dict[str, Stage] = {
     **{extension[1:]: stage for extension, stage in EXTENSION_STAGE.items()},
     "vertex": Stage.VERTEX, "fragment": Stage.FRAGMENT, "pixel": Stage.FRAGMENT,
-    "ps": Stage.FRAGMENT, "geometry": Stage.GEOMETRY, "compute": Stage.COMPUTE,
+    "ps": Stage.FRAGMENT, "geometry": Stage.GEOMETRY, "geo": Stage.GEOMETRY,
+    "compute": Stage.COMPUTE,
 }
 
 # Names accepted by --stage and by `#pragma shader_stage(NAME)` (shaderc's spelling).
