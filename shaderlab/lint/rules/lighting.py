@@ -75,11 +75,14 @@ class PowNegativeBase(_FlowRule):
     severity = Severity.WARNING
     summary = "pow(x, y) whose x comes from an unclamped dot product (undefined for x < 0, NaN on GPUs)"
     assumes = ("a dot product of two directions can be negative unless max/clamp/abs, 1.0 - x, a "
-               "square, or a guard (x > 0.0, x > cutoff, acos(x) < cutoff, an early continue/discard) "
+               "square, an offset by a term of unknown size (its sign is no longer the cosine's), or a guard (x > 0.0, x > cutoff, acos(x) < cutoff, an early continue/discard) "
                "says otherwise")
-    precision = _CORPUS + ("0 TP, 0 FP, 1 debatable (a PBR sum whose N.V may be "
-                                   "negative at silhouettes); it no longer reports a squared "
-                                   "difference (1 TP before, for the wrong reason)")
+    precision = _CORPUS + ("no finding (1 debatable before a cosine offset by a term of "
+                                   "unknown size stopped counting as a cosine: a PBR sum whose N.V "
+                                   "may be negative at silhouettes); it no longer reports a squared "
+                                   "difference (1 TP before, for the wrong reason). On the held-out "
+                                   "corpus (benchmarks/lint_precision.md): 1 FP before, a "
+                                   "Henyey-Greenstein phase 1 + g*g - 2*g*cos, which is >= 0")
     bad_example = _PHONG_HEAD + ("    vec3 N = normalize(varyingNormal);\n"
                                  "    vec3 L = normalize(varyingLightDir);\n"
                                  "    vec3 V = normalize(-varyingVertPos);\n"
@@ -96,7 +99,11 @@ class UnclampedDiffuse(_FlowRule):
     assumes = ("only a dot of a normal with a light vector is N.L (a luma weight, a clip w or a "
                "path tracer's cosine is not); one scaling a vector that is not one of its own "
                "arguments scales a colour (2.0 * dot(N, L) * N, the reflection formula, is not flagged)")
-    precision = _CORPUS + "1 TP, 0 FP (11 FP before N.L was required)"
+    precision = _CORPUS + ("1 TP, 0 FP (11 FP before N.L was required). Known problem, from the "
+                           "held-out corpus (benchmarks/lint_precision.md, 1 FP): a toon shader "
+                           "that scales the colour first and overwrites it on every path where "
+                           "the dot is below its lowest threshold; the finding is made at the "
+                           "product, before the branches that discard it")
     bad_example = _PHONG_HEAD + ("    vec3 N = normalize(varyingNormal);\n"
                                  "    vec3 L = normalize(varyingLightDir);\n"
                                  "    color = vec4(kd * dot(N, L), 1.0);\n}\n")
@@ -108,10 +115,13 @@ class TranslatedNormal(_FlowRule):
     name = "normal-translated"
     summary = "a normal extended with w = 1.0 and multiplied by a matrix with a translation"
     assumes = ("a normal is known by its data flow, else by its own name (*normal*, n, N), never by "
-               "names upstream (position + normal * k is a position); a matrix named *norm* (or "
-               "transpose(inverse(m))) is the inverse transpose, whose translation only reaches .w")
+               "names upstream (position + normal * k is a position); a matrix named *norm*, "
+               "*inverseTranspose* or with an IT suffix (worldIT), or transpose(inverse(m)), is the "
+               "inverse transpose, whose translation only reaches .w")
     precision = _CORPUS + ("1 debatable (a normal deliberately projected as a point for a UV "
-                           "offset); 8 FP before, all positions named after normals upstream")
+                           "offset); 8 FP before, all positions named after normals upstream. "
+                           "On a second, held-out corpus of 11 repositories (benchmarks/"
+                           "lint_precision.md): 1 FP before the IT suffix was read (worldIT)")
     example_stage = Stage.VERTEX
     bad_example = ("#version 330 core\nin vec3 vertPos;\nin vec3 vertNormal;\nuniform mat4 mv_matrix;\n"
                    "out vec3 n;\nvoid main() {\n    n = (mv_matrix * vec4(vertNormal, 1.0)).xyz;\n"
