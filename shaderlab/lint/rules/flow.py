@@ -144,6 +144,10 @@ class FlowPass(Expressions):
             return
         current = target.get(left.name, Value(symbols=frozenset({left.name})))
         target[left.name] = current._replace(nonneg=True, dot_line=None)
+        for other, value in target.items():  # colours it scaled are positive here too
+            if any(decided == left.name for _, _, decided in value.unclamped):
+                target[other] = value._replace(unclamped=frozenset(
+                    entry for entry in value.unclamped if entry[2] != left.name))
 
     def _angle_of(self, node: Node, env: Env) -> str | None:
         """The local x of ``acos(x)`` (or of a local holding it)."""
@@ -233,6 +237,8 @@ class FlowPass(Expressions):
             self.value_of_indices(root, env)
             root = root.children[0]
         name = _path(root)
+        if value.unclamped and (root.storage in _OUTPUTS or (name or "").startswith("gl_")):
+            self.report_unclamped(value)
         if name is None:
             return value
         if node.op in _UPDATE or root is not target:
@@ -283,6 +289,7 @@ _HANDLERS: dict[str, Callable[[FlowPass, Node, Env], Value]] = {
         "exp", "exp2", "inversesqrt", "inverse sqrt", "arc cosine", "Absolute value", "step", "smoothstep", "mix", "texture",
         "cross", "faceforward", "refract", "fract", "floor", "ceil", "sign", "sine", "cosine")},
 }
+_OUTPUTS = frozenset({"out", "inout", "buffer"})  # where a colour is seen (and gl_FragColor...)
 _EXITS = frozenset({"Branch: Kill", "Branch: Continue", "Branch: Break", "Branch: Return"})
 
 

@@ -118,10 +118,12 @@ class Expressions:
             return Value(symbols=joined.symbols, angle_of=node.children[0].name)
         if name == "max":
             nonneg = any(a.nonneg for a in args)
-            return joined._replace(nonneg=nonneg, dot_line=None if nonneg else joined.dot_line)
+            return joined._replace(nonneg=nonneg, dot_line=None if nonneg else joined.dot_line,
+                                   unclamped=frozenset() if nonneg else joined.unclamped)
         if name == "clamp" and len(args) == 3:
             nonneg = args[1].nonneg
-            return joined._replace(nonneg=nonneg, dot_line=None if nonneg else joined.dot_line)
+            return joined._replace(nonneg=nonneg, dot_line=None if nonneg else joined.dot_line,
+                                   unclamped=frozenset() if nonneg else joined.unclamped)
         if name == "min":
             return joined._replace(nonneg=all(a.nonneg for a in args))
         if name in ("inverse", "transpose"):
@@ -144,6 +146,13 @@ class Expressions:
         # (Schlick's Fresnel) and 0.5 * dot(N, L) + 0.5 (half Lambert) cannot be negative.
         return Value(dot_line=node.line, dot_symbols=symbols, symbols=symbols, bound=1.0,
                      lit=is_light_dot(args), cosine=is_cosine(args))
+
+    def report_unclamped(self, value: Value) -> None:
+        for line, dot_line, _ in sorted(value.unclamped):
+            self.report(UNCLAMPED_DIFFUSE, line or None,
+                        f"the dot product at line {dot_line} scales a colour without a clamp: "
+                        "it is negative facing away from the light and subtracts light "
+                        "(use max(dot(N, L), 0.0))")
 
     def reflect(self, node: Node, env: Env, negated: bool = False) -> Value:
         """reflect(I, N) is linear in I: an unnormalized I only matters where the result's length
@@ -179,11 +188,12 @@ class Expressions:
                 # 2.0 * dot(N, L) * N (the reflection formula) scales the dot's own vector, and
                 # T * dot(N, L) a tangent: a direction, not a colour.
                 return result._replace(dot_line=None, nonneg=False, constant=None)
-            self.report(UNCLAMPED_DIFFUSE, node.line,
-                        f"the dot product at line {arg.dot_line} scales a colour without a clamp: "
-                        "it is negative facing away from the light and subtracts light "
-                        "(use max(dot(N, L), 0.0))")
-            return result._replace(dot_line=None, nonneg=False)
+            # Reported where the colour reaches an output (report_unclamped): a toon shader's
+            # branches may overwrite it on every path where the dot is below a threshold.
+            decided_by = node.children[index].name or ""
+            pending = (node.line or 0, arg.dot_line or 0, decided_by)
+            return result._replace(dot_line=None, nonneg=False,
+                                   unclamped=result.unclamped | {pending})
         if _inverse_length(node):  # v * inversesqrt(dot(v, v)): v normalized by hand
             return args[0]._replace(raw=frozenset(), nonneg=False, dot_line=None)
         if len(node.children) == 2 and node.children[0] == node.children[1]:  # x * x

@@ -30,6 +30,10 @@ class Value(NamedTuple):  # a NamedTuple: _replace is several times faster than 
     cosine: bool = False  # the dot at dot_line is of two directions (N.L, N.H, R.V): a cosine
     angle_of: str | None = None  # acos() of this local: angle < cutoff bounds it
     constant_vector: bool = False  # a literal vec3(0.299, 0.587, 0.114)
+    # Colours scaled by an unclamped N.L, reported when they reach an output: (line of the
+    # product, line of the dot, the local whose sign decides it or ""); a guard on that local
+    # (if (d > 0.01)) clears its entries on the paths where it is positive.
+    unclamped: frozenset[tuple[int, int, str]] = frozenset()
 
     def join(self, other: Value) -> Value:
         return Value(self.raw | other.raw, self.dot_line or other.dot_line,
@@ -41,7 +45,8 @@ class Value(NamedTuple):  # a NamedTuple: _replace is several times faster than 
                      self.kind if self.kind == other.kind else "",
                      (self.lit and self.dot_line is not None) or (other.lit and other.dot_line is not None),
                      (self.cosine and self.dot_line is not None)
-                     or (other.cosine and other.dot_line is not None))
+                     or (other.cosine and other.dot_line is not None),
+                     None, False, self.unclamped | other.unclamped)
 
     @property
     def may_be_negative(self) -> bool:

@@ -98,12 +98,13 @@ class UnclampedDiffuse(_FlowRule):
     summary = "an unclamped dot(N, L) scaling a colour (negative light on the unlit side)"
     assumes = ("only a dot of a normal with a light vector is N.L (a luma weight, a clip w or a "
                "path tracer's cosine is not); one scaling a vector that is not one of its own "
-               "arguments scales a colour (2.0 * dot(N, L) * N, the reflection formula, is not flagged)")
-    precision = _CORPUS + ("1 TP, 0 FP (11 FP before N.L was required). Known problem, from the "
-                           "held-out corpus (benchmarks/lint_precision.md, 1 FP): a toon shader "
-                           "that scales the colour first and overwrites it on every path where "
-                           "the dot is below its lowest threshold; the finding is made at the "
-                           "product, before the branches that discard it")
+               "arguments scales a colour (2.0 * dot(N, L) * N, the reflection formula, is not flagged); "
+               "the colour counts where it reaches an output, so a path that tests the dot's "
+               "local (if (d > 0.02)) or replaces the colour drops it")
+    precision = _CORPUS + ("1 TP, 0 FP (11 FP before N.L was required). On the held-out corpus "
+                           "(benchmarks/lint_precision.md): 1 FP before the finding waited for "
+                           "the colour to reach an output (a toon shader that overwrites it on "
+                           "every path below its lowest band)")
     bad_example = _PHONG_HEAD + ("    vec3 N = normalize(varyingNormal);\n"
                                  "    vec3 L = normalize(varyingLightDir);\n"
                                  "    color = vec4(kd * dot(N, L), 1.0);\n}\n")
