@@ -121,7 +121,7 @@ class TranslatedNormal(_FlowRule):
                "inverse transpose, whose translation only reaches .w")
     precision = _CORPUS + ("1 debatable (a normal deliberately projected as a point for a UV "
                            "offset); 8 FP before, all positions named after normals upstream. "
-                           "On a second, held-out corpus of 15 repositories (benchmarks/"
+                           "On a second, held-out corpus of 16 repositories (benchmarks/"
                            "lint_precision.md): 1 FP before the IT suffix was read (worldIT)")
     example_stage = Stage.VERTEX
     bad_example = ("#version 330 core\nin vec3 vertPos;\nin vec3 vertNormal;\nuniform mat4 mv_matrix;\n"
