@@ -1,21 +1,16 @@
 #version 330 core
-// Toon bands: the colour is scaled first, then replaced by black on every path where the
-// intensity is at or below the lowest band, so no negative light reaches the output.
-in vec3 vNormal;
-uniform vec3 lightDir;
-uniform vec3 baseColor;
-out vec4 fragColor;
+// Toon shading: the dot product only picks a band.
+in vec3 varyingNormal;
+in vec3 varyingLightDir;
+uniform vec3 kd;
+out vec4 color;
 void main() {
-    vec3 N = normalize(vNormal);
-    float intensity = dot(N, -lightDir) + 0.1;
-    vec3 shaded = intensity * baseColor;
-    if (intensity > 0.8) {
-    } else if (intensity > 0.3) {
-        shaded = 0.6 * shaded;
-    } else if (intensity > 0.02) {
-        shaded = 0.25 * shaded;
-    } else {
-        shaded = vec3(0.0);
+    float intensity = dot(normalize(varyingNormal), normalize(varyingLightDir));
+    vec3 tone = kd * 0.2;
+    if (intensity > 0.95) {
+        tone = kd;
+    } else if (intensity > 0.5) {
+        tone = kd * 0.6;
     }
-    fragColor = vec4(shaded, 1.0);
+    color = vec4(tone, 1.0);
 }
