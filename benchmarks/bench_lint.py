@@ -20,8 +20,9 @@ their families and walk every file's AST in Python).
 
 The cache of findings (docs/lint.md#cache), in-process backend, with bytecode: "cold" runs pass
 ``--no-cache``; "cold, writing the cache" starts from an empty cache folder each time (what the
-entries cost to write); "warm" finds every file's findings in the cache (target: <= 0.5 x bare
-glslang).
+entries and the run's record cost to write); "warm" replays the run's record: every file is as it
+was (target: <= 0.5 x bare glslang). The files are written RACY_SECONDS before the warm cache is
+filled: a record trusts only file times older than that (shaderlab.commands.lint_record).
 
 All commands of one repeat run back to back, round-robin, so that a busy machine slows them
 alike; figures are the best of N wall times, and the median.
@@ -47,6 +48,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from shaderlab.commands.lint_record import NAMESPACE as RUNS
+from shaderlab.commands.lint_record import RACY_SECONDS
 from shaderlab.compile import BACKEND_VAR, find_compiler, glslang_version
 from shaderlab.compile.cache import CACHE_DIR_VAR, NO_CACHE_VAR
 
@@ -240,14 +243,21 @@ def cache_commands(commands: dict[str, tuple[list[str], dict[str, str] | None]],
     of shaderlab's code and of glslang, hashed once per installation, stay)."""
     before: dict[str, Callable[[], None]] = {}
     env = {k: v for k, v in env.items() if k != NO_CACHE_VAR}
+    time.sleep(RACY_SECONDS)  # the files' times old enough for a record to trust them
     for paired, files in corpora.items():
         warm, writing = tmp / f"warm-cache-{paired}", tmp / f"writing-cache-{paired}"
         wall_time([*lint, *files], cache_env(env, warm))  # fills it
         wall_time([*lint, *files], cache_env(env, writing))
         commands[f"warm {paired}"] = ([*lint, *files], cache_env(env, warm))
         commands[f"writing {paired}"] = ([*lint, *files], cache_env(env, writing))
-        before[f"writing {paired}"] = lambda folder=writing / "lint": shutil.rmtree(folder, ignore_errors=True)
+        before[f"writing {paired}"] = lambda folder=writing: _empty(folder)
     return before
+
+
+def _empty(cache: Path) -> None:
+    """A cache without lint's entries and records (the identities stay)."""
+    for namespace in ("lint", RUNS):
+        shutil.rmtree(cache / namespace, ignore_errors=True)
 
 
 def analysis_cpu(files: list[Path]) -> float:

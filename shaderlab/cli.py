@@ -1,19 +1,21 @@
 """The ``shaderlab`` command: a thin dispatcher over one module per subcommand.
 
 Command modules keep heavy imports (numpy, moderngl) inside ``run`` so that ``shaderlab lint``,
-which a pre-commit hook runs on every commit, starts fast.
+which a pre-commit hook runs on every commit, starts fast. A ``lint`` run whose recorded report
+still holds (shaderlab.commands.lint_record) is replayed before argparse or any command loads.
 """
 from __future__ import annotations
 
-import argparse
-import importlib
 import os
 import sys
 from collections.abc import Sequence
-from typing import NoReturn, Protocol
+from typing import TYPE_CHECKING, NoReturn, Protocol
 
 from shaderlab import __version__
 from shaderlab.errors import EXIT_USAGE, ShaderlabError
+
+if TYPE_CHECKING:
+    import argparse
 
 
 class Command(Protocol):
@@ -38,21 +40,29 @@ COMMANDS: dict[str, str] = {
 }
 
 
-class _Parser(argparse.ArgumentParser):
-    """argparse that exits with shaderlab's usage code and a one-line error."""
+def _parser_class() -> type[argparse.ArgumentParser]:
+    """argparse that exits with shaderlab's usage code and a one-line error (argparse is
+    imported here: a replayed lint run never needs it)."""
+    import argparse
 
-    def error(self, message: str) -> NoReturn:
-        self.print_usage(sys.stderr)
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+    class _Parser(argparse.ArgumentParser):
+        def error(self, message: str) -> NoReturn:
+            self.print_usage(sys.stderr)
+            self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+    return _Parser
 
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     """The whole CLI, or with ``only`` a known subcommand, just that one: its module alone is
     imported (a pre-commit hook runs ``shaderlab lint`` on every commit; the other commands'
     modules cost it start time and parse the same arguments the same way)."""
-    parser = _Parser(prog="shaderlab", description="Lint and validate GLSL shaders.")
+    import importlib
+
+    parser_class = _parser_class()
+    parser = parser_class(prog="shaderlab", description="Lint and validate GLSL shaders.")
     parser.add_argument("--version", action="version", version=f"shaderlab {__version__}")
-    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=parser_class)
     for name, module_name in COMMANDS.items():
         if only is not None and name != only:
             continue
@@ -65,7 +75,16 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     arguments = list(sys.argv[1:] if argv is None else argv)
-    if arguments[:1] != ["lint"] or not _uncached(arguments):
+    if arguments[:1] != ["lint"]:
+        return _main(arguments)
+    from shaderlab.commands.lint_record import replay
+
+    replayed = replay(arguments[1:])
+    if replayed is not None:
+        sys.stderr.write(replayed.err)
+        sys.stdout.write(replayed.out)
+        return replayed.code
+    if not _uncached(arguments):
         return _main(arguments)
     # glslang's start-up (loading it, its symbol tables: ~25 ms) on another thread while the
     # command's modules load and its arguments are parsed (shaderlab.compile.inprocess.warm_up).

@@ -3,13 +3,15 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
 
+from shaderlab.commands.lint_record import Run, record
 from shaderlab.diagnostics import Severity
 from shaderlab.errors import EXIT_FINDINGS, EXIT_OK, EXIT_USAGE, UsageError
 from shaderlab.glsl.stages import Stage, parse_stage_name
 from shaderlab.lint.api import LintResult
-from shaderlab.lint.cache import lint_cached
+from shaderlab.lint.cache import CachedLint, lint_cached
 from shaderlab.lint.codes import catalog
 from shaderlab.report.lint_formats import FORMATS, LintReport
 from shaderlab.report.output import check_target, write_report
@@ -57,18 +59,20 @@ def exit_code(result: LintResult, strict: bool) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
+    started = time.time()
     if args.output:
         check_target(Path(args.output), map(Path, args.paths))
-    result = _lint(args)
+    recordable = _recordable(args)
+    linted = _lint(args, sources=recordable is not None)
+    result = linted.result
     if args.diff:
         return _show_diff(result)
     if args.fix:
         result = _fix(result, args)
-    for problem in result.problems:
-        print(f"shaderlab: error: {problem}", file=sys.stderr)
+    said = [f"shaderlab: error: {problem}\n" for problem in result.problems]
     # docs/lint-programs.md: which files were left unlinked, when a program was likely meant.
-    for note in (result.details if args.verbose else result.notes):
-        print(f"shaderlab: note: {note}", file=sys.stderr)
+    said += [f"shaderlab: note: {note}\n" for note in (result.details if args.verbose else result.notes)]
+    sys.stderr.write("".join(said))
     report = LintReport(result.diagnostics, [str(p) for p in result.checked],
                         [str(p) for p in result.problems], catalog(), strict=args.strict)
     text = FORMATS[args.format](report)
@@ -76,7 +80,18 @@ def run(args: argparse.Namespace) -> int:
         write_report(Path(args.output), text, result.checked)
     else:
         sys.stdout.write(text)
-    return exit_code(result, args.strict)
+    code = exit_code(result, args.strict)
+    if recordable is not None and linted.sources is not None and linted.store is not None \
+            and linted.warning is None:
+        record(recordable, linted.sources, started, code, text, "".join(said), str(linted.store.root))
+    return code
+
+
+def _recordable(args: argparse.Namespace) -> Run | None:
+    """The run, when a later one may replay its report (shaderlab.commands.lint_record)."""
+    if args.output or args.fix or args.diff or args.driver or args.no_cache or args.stage:
+        return None
+    return Run(tuple(args.paths), args.format, args.strict, args.verbose)
 
 
 def _show_diff(result: LintResult) -> int:
@@ -103,15 +118,16 @@ def _fix(result: LintResult, args: argparse.Namespace) -> LintResult:
     write_fixes(fixes)
     count = sum(len(fix.applied) for fix in fixes)
     print(f"fixed {_findings(count)} in {_files(len(fixes))}", file=sys.stderr)
-    return _lint(args) if fixes else result
+    return _lint(args).result if fixes else result
 
 
-def _lint(args: argparse.Namespace) -> LintResult:
-    result, warning = lint_cached(args.paths, args.stage, driver=args.driver, cache=not args.no_cache)
-    if warning is not None and not getattr(args, "cache_warned", False):  # --fix lints twice
-        print(f"shaderlab: warning: {warning}", file=sys.stderr)
+def _lint(args: argparse.Namespace, sources: bool = False) -> CachedLint:
+    linted = lint_cached(args.paths, args.stage, driver=args.driver, cache=not args.no_cache,
+                         sources=sources)
+    if linted.warning is not None and not getattr(args, "cache_warned", False):  # --fix lints twice
+        print(f"shaderlab: warning: {linted.warning}", file=sys.stderr)
         args.cache_warned = True
-    return result
+    return linted
 
 
 def _findings(count: int) -> str:

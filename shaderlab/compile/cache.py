@@ -26,7 +26,7 @@ import marshal
 import os
 import sys
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import NamedTuple
 
@@ -263,27 +263,46 @@ def user_cache_folder() -> Path:
     return Path(base, "shaderlab")
 
 
+PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # shaderlab's own folder
+
+
 def code_identity(store: Store) -> bytes:
     """shaderlab's version, the interpreter's, and the content of every file of the package."""
-    package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    files = sorted(_package_files(package))
+    files = package_tree()[1]
     head = f"{__version__}\0{sys.version}\0{sys.implementation.cache_tag}\0".encode()
-    return head + _contents_digest(store, files, [os.path.relpath(f, package) for f in files])
+    return head + _contents_digest(store, files, [os.path.relpath(f, PACKAGE) for f in files])
 
 
-def _package_files(folder: str) -> Iterable[str]:
+def package_tree() -> tuple[list[str], list[str]]:
+    """(the package's folders, its .py files), each sorted: what code_identity hashes, and
+    where a module added or removed shows (a folder's time changes)."""
+    folders: list[str] = []
+    files: list[str] = []
+    _walk_package(PACKAGE, folders, files)
+    return sorted(folders), sorted(files)
+
+
+def _walk_package(folder: str, folders: list[str], files: list[str]) -> None:
+    folders.append(folder)
     with os.scandir(folder) as entries:
         for entry in entries:
             if entry.is_dir(follow_symlinks=False):
                 if entry.name != "__pycache__":
-                    yield from _package_files(entry.path)
+                    _walk_package(entry.path, folders, files)
             elif entry.name.endswith(".py"):
-                yield entry.path
+                files.append(entry.path)
 
 
 def glslang_identity(compiler: Compiler, store: Store) -> bytes:
     """The backend, and the content of the compiler's binary and libraries (the wheel's
     ``lib/``, or the library the in-process backend loads)."""
+    files = glslang_files(compiler)
+    backend = b"in-process" if compiler.library else b"process"
+    return backend + b"\0" + _contents_digest(store, files, [os.path.basename(f) for f in files])
+
+
+def glslang_files(compiler: Compiler) -> list[str]:
+    """The compiler's binary and the libraries it loads, as glslang_identity hashes them."""
     files = [os.path.realpath(compiler.path)]
     folders = [os.path.dirname(compiler.library)] if compiler.library else []
     folders += [value.split(os.pathsep)[0] for name, value in compiler.env if name == "LD_LIBRARY_PATH"]
@@ -292,8 +311,7 @@ def glslang_identity(compiler: Compiler, store: Store) -> bytes:
             candidate = os.path.join(folder, name)
             if os.path.isfile(candidate):
                 files.append(os.path.realpath(candidate))
-    backend = b"in-process" if compiler.library else b"process"
-    return backend + b"\0" + _contents_digest(store, files, [os.path.basename(f) for f in files])
+    return files
 
 
 # What glslangValidator 13 and the in-process backend load from the wheel's lib/.

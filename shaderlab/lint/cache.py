@@ -22,7 +22,7 @@ import os
 import re
 from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 from shaderlab.compile import find_compiler
 from shaderlab.compile.cache import (
@@ -54,21 +54,32 @@ if TYPE_CHECKING:
     from shaderlab.compile import Compiler
     from shaderlab.lint.config import Config
     from shaderlab.lint.programs import Plan
+    from shaderlab.lint.sources import Sources
 
 NAMESPACE = "lint"
 MAX_INCLUDE_READS = 256  # files read to key one file's includes; past that it is not cached
 MAX_INCLUDE_DEPTH = 16
 
 
+class CachedLint(NamedTuple):
+    result: LintResult
+    warning: str | None  # for the user: the cache could not be written
+    # what the result depends on on disk (asked for with ``sources=True``); None when the run was
+    # not cached, a file could not be checked or an #include cannot be told
+    sources: Sources | None = None
+    store: Store | None = None
+
+
 def lint_cached(paths: Sequence[str], stage: Stage | None = None, *, driver: bool = False,
-                cache: bool = True) -> tuple[LintResult, str | None]:
+                cache: bool = True, sources: bool = False) -> CachedLint:
     """lint_paths through the cache, and a warning for the user when the cache could not be
     written. ``cache=False``, ``--driver``, ``SHADERLAB_NO_CACHE=1`` or ``cache = false`` in
     [tool.shaderlab]: lint_paths as it is."""
     store = None if driver or not cache or cache_disabled() else open_store(paths)
     if store is None:
-        return lint_paths(paths, stage, driver=driver), None
-    return _lint_with(store, paths, stage), store.warning
+        return CachedLint(lint_paths(paths, stage, driver=driver), None)
+    result, found = _lint_with(store, paths, stage, sources)
+    return CachedLint(result, store.warning, found, store)
 
 
 def open_store(paths: Sequence[str]) -> Store | None:
@@ -89,13 +100,14 @@ def cache_of(paths: Sequence[str]) -> tuple[Path, Store | None]:
     return folder, Store(folder) if enabled else None
 
 
-def _lint_with(store: Store, paths: Sequence[str], stage: Stage | None) -> LintResult:
+def _lint_with(store: Store, paths: Sequence[str], stage: Stage | None,
+               want_sources: bool) -> tuple[LintResult, Sources | None]:
     identity = code_identity(store)
     catalog_key = identity + b"\0catalog"
     has_catalog = _preload(store.get(NAMESPACE, catalog_key))
     read = read_files(paths, stage)
     if not read.files:
-        return LintResult([], read.problems, [])
+        return LintResult([], read.problems, []), None
     compiler = find_compiler()
     plan = plan_files(read)
     keys = _Keys(identity, compiler, store, stage, read.configs)
@@ -115,8 +127,13 @@ def _lint_with(store: Store, paths: Sequence[str], stage: Stage | None) -> LintR
             store.put(NAMESPACE, catalog_key, _encode_catalog(catalog()))
         store.prune(NAMESPACE)
         store.prune(IDENTITY)  # a fresh install of the same code adds an entry there
-    return LintResult(sorted(found, key=Diagnostic.sort_key), [*read.problems, *plan.problems],
-                      [f.path for f in read.files], plan.notes, plan.details)
+    result = LintResult(sorted(found, key=Diagnostic.sort_key), [*read.problems, *plan.problems],
+                        [f.path for f in read.files], plan.notes, plan.details)
+    if not want_sources or result.problems or keys.uncertain:
+        return result, None
+    from shaderlab.lint.sources import run_sources
+
+    return result, run_sources(paths, plan.files, read.configs.values(), keys.included, compiler)
 
 
 def _lint_missed(store: Store, files: Sequence[ShaderFile], missed: Sequence[tuple[ShaderFile, bytes | None]],
@@ -174,6 +191,8 @@ class _Keys:
         self.configs = configs
         self.members: dict[tuple[int, tuple[str, ...]], bytes | None] = {}
         self.shown: dict[int, str] = {}  # a configuration's repr, by its id
+        self.included: dict[str, None] = {}  # every file an #include may name, present or not
+        self.uncertain = False  # an #include whose file cannot be told
 
     def key(self, file: ShaderFile, programs: Sequence[Sequence[ShaderFile]]) -> bytes | None:
         folders = tuple(dict.fromkeys(str(folder) for f in [file, *(m for p in programs for m in p)]
@@ -194,6 +213,10 @@ class _Keys:
                 if _INCLUDE.search(file.text) else []
             config = self.configs[file.path]
             shown = self.shown.get(id(config)) or self.shown.setdefault(id(config), repr(config))
+            if includes is None:
+                self.uncertain = True
+            else:
+                self.included.update((os.path.abspath(name), None) for name, _ in includes)
             self.members[memo] = None if includes is None else digest(repr((
                 str(file.path), os.path.abspath(file.path), file.stage.value, shown,
                 includes)).encode() + b"\0" + text)

@@ -1,0 +1,298 @@
+"""A ``shaderlab lint`` run's report, kept with what it depends on and replayed while that is as
+it was: a warm run over unchanged files imports none of lint, glslang or the rules.
+
+A run that lints with the cache on writes one record (``runs/`` in lint's cache folder, an entry
+of shaderlab.compile.cache's store): its standard output, its standard error and its exit status,
+and every input shaderlab.lint.sources names, each with what ``os.stat`` said of it. A later run
+with the same arguments, working folder, environment and Python finds the record before it
+imports anything but the standard library and checks each input, as ruff does: by its stat first
+(mode, size, modification and change times in ns, inode, device); one whose stat changed (a
+``touch``, a fresh checkout) is read again and compared by content (a file's BLAKE2b, a folder's
+names), and the record is rewritten with the new stat. Any other change, or a record that does
+not read as one, falls back to the full run, whose per-file entries still spare the unchanged
+files a compile.
+
+A stat is trusted only when the file's times are RACY_SECONDS older than the start of the run that
+recorded it: a file changed during that run, or within the resolution of its file system's
+clock, may keep its size and times, so a run that read one records nothing. Only plain runs are
+recorded: any option but ``--format``, ``--strict`` and ``--verbose`` (``--output``, ``--fix``,
+``--diff``, ``--driver``, ``--stage``), a run with a file it could not check, a cache folder
+set in ``[tool.shaderlab]`` (``cache-dir``: finding it needs the configuration) or a cache that
+is off (``--no-cache``, SHADERLAB_NO_CACHE, ``cache = false``) runs in full.
+
+Standard library only: this module decides before the command's modules load. It reads and
+writes the store's entry layout (a 16-byte BLAKE2b of the payload, then the payload) and finds
+the cache folder as shaderlab.compile.cache does, without importing that package.
+"""
+from __future__ import annotations
+
+import marshal
+import os
+import stat
+import sys
+import time
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, NamedTuple
+
+from shaderlab import __version__
+
+try:  # BLAKE2 without hashlib's OpenSSL import
+    from _blake2 import blake2b
+except ImportError:  # pragma: no cover - an interpreter built without it
+    from hashlib import blake2b
+
+if TYPE_CHECKING:
+    from shaderlab.lint.sources import Sources
+
+RECORD_FORMAT = 1  # bumped whenever a record's layout or its key's derivation changes
+NAMESPACE = "runs"
+RACY_SECONDS = 2.0  # above the step of common file systems' clocks (FAT's is 2 s)
+_CHECK = 16
+_DAY = 24 * 3600
+# shaderlab.compile.cache's names (tests/test_lint_record.py holds them equal)
+NO_CACHE_VAR = "SHADERLAB_NO_CACHE"
+CACHE_DIR_VAR = "SHADERLAB_CACHE_DIR"
+FOLDER_NAME = ".shaderlab_cache"
+# The environment a run's findings may depend on besides shaderlab's own variables: which
+# glslang is found (PATH, the library path) and which Python packages load.
+_ENVIRONMENT = ("PATH", "LD_LIBRARY_PATH", "PYTHONPATH", "PYTHONHOME")
+_VALUED = ("--format",)  # the options a record's run may have, with a value
+_FLAGS = ("--strict", "--verbose", "-v")  # and without
+
+Stat = tuple[int, int, int, int, int, int]
+Item = tuple[Any, ...]  # one input: (kind, path, stat or mode[, content or names digest])
+
+
+class Replay(NamedTuple):
+    code: int
+    out: str
+    err: str
+
+
+class Run(NamedTuple):
+    """The arguments of a recordable ``shaderlab lint`` run."""
+
+    paths: tuple[str, ...]
+    format: str
+    strict: bool
+    verbose: bool
+
+
+def parse(arguments: Sequence[str]) -> Run | None:
+    """The run ``lint ARGUMENTS`` asks for, when argparse would read them this way and it is
+    one that is recorded; None for any other (argparse then decides)."""
+    paths: list[str] = []
+    form, strict, verbose = "text", False, False
+    ended = False  # the paths are one run of words, as argparse takes nargs="+"
+    at = 0
+    while at < len(arguments):
+        word = arguments[at]
+        at += 1
+        if not word.startswith("-"):
+            if ended and paths:
+                return None
+            paths.append(word)
+            continue
+        ended = bool(paths)
+        name, equals, value = word.partition("=")
+        if name in _VALUED:
+            if not equals:
+                if at == len(arguments) or arguments[at].startswith("-"):
+                    return None
+                value, at = arguments[at], at + 1
+            form = value
+        elif word in _FLAGS:
+            strict, verbose = strict or word == "--strict", verbose or word != "--strict"
+        else:
+            return None
+    return Run(tuple(paths), form, strict, verbose) if paths else None
+
+
+def replay(arguments: Sequence[str]) -> Replay | None:
+    """The recorded report of ``lint ARGUMENTS`` when every input is as it was; else None."""
+    run = parse(arguments)
+    if run is None or os.environ.get(NO_CACHE_VAR, "") not in ("", "0"):
+        return None
+    try:
+        path = _record_path(run)
+        payload = _read(path)
+        if payload is None:
+            return None
+        inputs, out, err, code = marshal.loads(payload)
+        checked = _check(inputs)
+    except (OSError, ValueError, TypeError, EOFError, AssertionError):  # not a record: the full run
+        return None
+    if checked is None:
+        return None
+    if checked != inputs:  # new stats for unchanged inputs
+        _write(path, marshal.dumps((checked, out, err, code)))
+    return Replay(code, out, err)
+
+
+def record(run: Run, sources: Sources, started: float, code: int, out: str, err: str,
+           root: str) -> bool:
+    """Keep the report of ``run`` (begun at ``started``, time.time()) with ``sources``, in the
+    cache folder ``root`` when that is where a later run looks; whether it was written."""
+    if os.path.abspath(_folder(run)) != os.path.abspath(root):
+        return False  # a cache-dir from the configuration: a later run would not find it
+    limit = int((started - RACY_SECONDS) * 1e9)
+    inputs: list[Item] = []
+    for kind, names in (("f", sources.files), ("d", sources.folders), ("s", sources.code)):
+        for name in names:
+            found = _stat(name)
+            if found is not None and max(found[2], found[3]) >= limit:
+                return False  # changed during the run, or too recently to trust its stat
+            if kind == "s":
+                if found is None:
+                    return False
+                inputs.append((kind, name, found))
+                continue
+            state = _state(kind, name)
+            if _stat(name) != found:
+                return False  # changed while it was read
+            inputs.append((kind, name, found, state))
+    inputs.extend(("e", name, _mode(name)) for name in sources.exists)
+    try:
+        return _write(_record_path(run), marshal.dumps((tuple(inputs), out, err, code)))
+    finally:
+        _prune(root)
+
+
+def _check(inputs: tuple[Item, ...]) -> tuple[Item, ...] | None:
+    """``inputs`` with the stats seen now, when every one holds what it held; None otherwise."""
+    fresh: list[Item] | None = None
+    limit = time.time_ns() - int(RACY_SECONDS * 1e9)
+    for index, item in enumerate(inputs):
+        kind, name = item[0], item[1]
+        assert isinstance(name, str)
+        if kind == "e":
+            if _mode(name) != item[2]:
+                return None
+            continue
+        found = _stat(name)
+        if found == item[2]:
+            continue
+        if kind == "s" or found is None or _state(str(kind), name) != item[3]:
+            return None
+        if _stat(name) != found or max(found[2], found[3]) >= limit:
+            continue  # the same content, but a stat not to trust yet: read again next time
+        fresh = list(inputs) if fresh is None else fresh
+        fresh[index] = (kind, name, found, item[3])
+    return inputs if fresh is None else tuple(fresh)
+
+
+def _stat(name: str) -> Stat | None:
+    try:
+        found = os.stat(name)
+    except (OSError, ValueError):
+        return None
+    return (found.st_mode, found.st_size, found.st_mtime_ns, found.st_ctime_ns, found.st_ino,
+            found.st_dev)
+
+
+def _mode(name: str) -> int | None:
+    try:
+        return os.stat(name).st_mode
+    except (OSError, ValueError):
+        return None
+
+
+def _state(kind: str, name: str) -> bytes:
+    """A file's content digest, a folder's names' digest, or what stands there instead."""
+    try:
+        if kind == "d":
+            return _digest("\0".join(sorted(os.listdir(name))).encode("utf-8", "surrogateescape"))
+        mode = os.stat(name).st_mode
+        if not stat.S_ISREG(mode):
+            return b"folder" if stat.S_ISDIR(mode) else b"other"
+        with open(name, "rb") as handle:
+            return _digest(handle.read())
+    except (OSError, ValueError) as error:
+        return f"absent {getattr(error, 'errno', '')}".encode()
+
+
+def _digest(data: bytes) -> bytes:
+    return blake2b(data, digest_size=16).digest()
+
+
+def _key(run: Run) -> bytes:
+    environment = sorted((name, value) for name, value in os.environ.items()
+                         if name.startswith("SHADERLAB_") or name in _ENVIRONMENT)
+    # repr, not marshal: marshal's bytes for equal values differ with how the strings were made
+    return repr((RECORD_FORMAT, tuple(run), os.getcwd(), environment, __version__, sys.version,
+                 sys.executable, os.path.dirname(os.path.abspath(__file__)))).encode("utf-8", "surrogateescape")
+
+
+def _record_path(run: Run) -> str:
+    name = _digest(NAMESPACE.encode() + b"\0" + _key(run)).hex()
+    return os.path.join(_folder(run), NAMESPACE, name)
+
+
+def _folder(run: Run) -> str:
+    """lint's cache folder for ``run`` unless its configuration sets one (cache_folder)."""
+    given = os.environ.get(CACHE_DIR_VAR)
+    if given:
+        return given
+    common = _common_folder(run.paths)
+    folder = common
+    while True:
+        if os.path.isfile(os.path.join(folder, "pyproject.toml")) or \
+                os.path.exists(os.path.join(folder, ".git")):
+            return os.path.join(folder, FOLDER_NAME)
+        parent = os.path.dirname(folder)
+        if parent == folder:
+            break
+        folder = parent
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return os.path.join(base, "shaderlab")
+
+
+def _common_folder(paths: Sequence[str]) -> str:
+    try:
+        common = os.path.commonpath([os.path.abspath(p) for p in paths])
+    except ValueError:
+        common = os.path.abspath(paths[0])
+    return common if os.path.isdir(common) else os.path.dirname(common)
+
+
+def _read(path: str) -> bytes | None:
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read()
+            touched = os.fstat(handle.fileno()).st_mtime
+    except OSError:
+        return None
+    if len(data) < _CHECK or _digest(data[_CHECK:]) != data[:_CHECK]:
+        return None
+    if touched < time.time() - _DAY:  # a record in use is not pruned
+        try:
+            os.utime(path)
+        except OSError:
+            pass
+    return data[_CHECK:]
+
+
+def _write(path: str, payload: bytes) -> bool:
+    """The record in place whole (a temporary file, then a rename), or not at all."""
+    temporary = f"{path}.{os.getpid()}.tmp"
+    try:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(temporary, "wb") as handle:
+            handle.write(_digest(payload) + payload)
+        os.replace(temporary, path)
+    except OSError:
+        try:
+            os.unlink(temporary)
+        except OSError:
+            pass
+        return False
+    return True
+
+
+def _prune(root: str) -> None:
+    """Records unused for a month go, as the store's entries do (by a run that writes)."""
+    from pathlib import Path
+
+    from shaderlab.compile.cache import Store
+
+    Store(Path(root)).prune(NAMESPACE)
