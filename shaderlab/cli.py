@@ -9,21 +9,20 @@ from __future__ import annotations
 import os
 import sys
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, NoReturn, Protocol
+from typing import TYPE_CHECKING, NoReturn
 
 from shaderlab import __version__
-from shaderlab.errors import EXIT_USAGE, ShaderlabError
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # a replayed lint run needs neither argparse nor shaderlab.errors
     import argparse
+    from typing import Protocol
 
+    class Command(Protocol):
+        HELP: str
 
-class Command(Protocol):
-    HELP: str
+        def add_arguments(self, parser: argparse.ArgumentParser) -> None: ...
 
-    def add_arguments(self, parser: argparse.ArgumentParser) -> None: ...
-
-    def run(self, args: argparse.Namespace) -> int: ...
+        def run(self, args: argparse.Namespace) -> int: ...
 
 
 # Subcommand name -> module under shaderlab.commands. Order is the order of `shaderlab --help`.
@@ -44,6 +43,8 @@ def _parser_class() -> type[argparse.ArgumentParser]:
     """argparse that exits with shaderlab's usage code and a one-line error (argparse is
     imported here: a replayed lint run never needs it)."""
     import argparse
+
+    from shaderlab.errors import EXIT_USAGE
 
     class _Parser(argparse.ArgumentParser):
         def error(self, message: str) -> NoReturn:
@@ -81,9 +82,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     replayed = replay(arguments[1:])
     if replayed is not None:
-        sys.stderr.write(replayed.err)
-        sys.stdout.write(replayed.out)
-        return replayed.code
+        code, out, err = replayed
+        sys.stderr.write(err)
+        sys.stdout.write(out)
+        return code
     if not _uncached(arguments):
         return _main(arguments)
     # glslang's start-up (loading it, its symbol tables: ~25 ms) on another thread while the
@@ -106,6 +108,8 @@ def _uncached(arguments: list[str]) -> bool:
 
 
 def _main(arguments: list[str]) -> int:
+    from shaderlab.errors import EXIT_USAGE, ShaderlabError
+
     parser = build_parser(arguments[0] if arguments and arguments[0] in COMMANDS else None)
     args = parser.parse_args(arguments)
     if args.command is None:

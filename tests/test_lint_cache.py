@@ -14,6 +14,7 @@ import pytest
 
 import shaderlab.lint.cache as lint_cache
 from shaderlab.cli import main
+from shaderlab.commands import lint_record
 from shaderlab.compile import find_compiler
 from shaderlab.compile.cache import (
     CACHEDIR_TAG,
@@ -73,6 +74,9 @@ def project(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
         (root / "shaders" / name).write_text(text)
     monkeypatch.delenv("SHADERLAB_NO_CACHE", raising=False)
     monkeypatch.delenv("SHADERLAB_CACHE_DIR", raising=False)
+    # no run's record is trusted (tests/test_lint_record.py tests them): every run here goes
+    # through the per-file entries, however slowly the machine runs
+    monkeypatch.setattr(lint_record, "RACY_SECONDS", 1e9)
     monkeypatch.chdir(root)
     yield root
 

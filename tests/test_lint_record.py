@@ -271,7 +271,8 @@ def test_cache_clear_removes_the_records(project: Path, capsys: pytest.CaptureFi
     (["-"], None),
 ])
 def test_the_arguments_a_record_is_kept_for(arguments: list[str], expected: object) -> None:
-    assert lint_record.parse(arguments) == expected
+    run = lint_record.parse(arguments)
+    assert (None if run is None else run.parts()) == expected
 
 
 def test_the_record_agrees_with_the_cache_about_names_and_folders(
@@ -321,6 +322,20 @@ def test_a_replayed_run_imports_nothing_of_lint(project: Path) -> None:
                                      capture_output=True, text=True, check=False) for _ in range(2))
     assert "shaderlab.lint.api" in full.stdout.splitlines()[-1], full.stderr
     assert replayed.stdout.splitlines()[-1] == (
-        "1 ['shaderlab.cli', 'shaderlab.commands', 'shaderlab.commands.lint_record', "
-        "'shaderlab.errors']"), replayed.stderr
+        "1 ['shaderlab.cli', 'shaderlab.commands', 'shaderlab.commands.lint_record']"), replayed.stderr
     assert replayed.stdout.splitlines()[:-1] == full.stdout.splitlines()[:-1]
+
+
+@pytest.mark.parametrize("pattern", ["common/*.vert", "common/**/*.vert"])
+def test_a_file_a_declared_programs_glob_comes_to_match_runs_in_full(
+        project: Path, full: list[list[str]], capsys: pytest.CaptureFixture[str], pattern: str) -> None:
+    (project / "common" / "deep").mkdir(parents=True)
+    (project / "common" / "a.vert").write_text(VERTEX)
+    (project / "pyproject.toml").write_text(
+        f'[tool.shaderlab]\n[tool.shaderlab.programs]\nlit = ["{pattern}", "shaders/phong.frag"]\n')
+    before = lint(capsys, "shaders/phong.frag")
+    assert lint(capsys, "shaders/phong.frag") == before and len(full) == 1
+    where = project / "common" / ("deep" if "**" in pattern else "") / "b.vert"
+    where.write_text(VERTEX.replace("vExtra = position;\n", ""))
+    after = lint(capsys, "shaders/phong.frag")
+    assert len(full) == 2 and after == uncached(capsys, "shaders/phong.frag") and after != before

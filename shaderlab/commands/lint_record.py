@@ -32,7 +32,7 @@ import stat
 import sys
 import time
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, Any
 
 from shaderlab import __version__
 
@@ -63,19 +63,31 @@ Stat = tuple[int, int, int, int, int, int]
 Item = tuple[Any, ...]  # one input: (kind, path, stat or mode[, content or names digest])
 
 
-class Replay(NamedTuple):
-    code: int
-    out: str
-    err: str
+Replay = tuple[int, str, str]  # the exit status, standard output, standard error
 
 
-class Run(NamedTuple):
-    """The arguments of a recordable ``shaderlab lint`` run."""
+class Run:
+    """The arguments of a recordable ``shaderlab lint`` run. A plain class, not a NamedTuple:
+    making a NamedTuple's class costs a replayed run a tenth of a millisecond each."""
 
-    paths: tuple[str, ...]
-    format: str
-    strict: bool
-    verbose: bool
+    __slots__ = ("paths", "format", "strict", "verbose")
+
+    def __init__(self, paths: tuple[str, ...], format: str, strict: bool, verbose: bool) -> None:
+        self.paths = paths
+        self.format = format
+        self.strict = strict
+        self.verbose = verbose
+
+    def parts(self) -> tuple[tuple[str, ...], str, bool, bool]:
+        return self.paths, self.format, self.strict, self.verbose
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Run) and self.parts() == other.parts()
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return f"Run{self.parts()!r}"
 
 
 def parse(arguments: Sequence[str]) -> Run | None:
@@ -126,7 +138,7 @@ def replay(arguments: Sequence[str]) -> Replay | None:
         return None
     if checked != inputs:  # new stats for unchanged inputs
         _write(path, marshal.dumps((checked, out, err, code)))
-    return Replay(code, out, err)
+    return code, out, err
 
 
 def record(run: Run, sources: Sources, started: float, code: int, out: str, err: str,
@@ -219,7 +231,7 @@ def _key(run: Run) -> bytes:
     environment = sorted((name, value) for name, value in os.environ.items()
                          if name.startswith("SHADERLAB_") or name in _ENVIRONMENT)
     # repr, not marshal: marshal's bytes for equal values differ with how the strings were made
-    return repr((RECORD_FORMAT, tuple(run), os.getcwd(), environment, __version__, sys.version,
+    return repr((RECORD_FORMAT, run.parts(), os.getcwd(), environment, __version__, sys.version,
                  sys.executable, os.path.dirname(os.path.abspath(__file__)))).encode("utf-8", "surrogateescape")
 
 
