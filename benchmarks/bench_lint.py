@@ -21,8 +21,10 @@ their families and walk every file's AST in Python).
 The cache of findings (docs/lint.md#cache), in-process backend, with bytecode: "cold" runs pass
 ``--no-cache``; "cold, writing the cache" starts from an empty cache folder each time (what the
 entries and the run's record cost to write); "warm" replays the run's record: every file is as it
-was (target: <= 0.5 x bare glslang). The files are written RACY_SECONDS before the warm cache is
-filled: a record trusts only file times older than that (shaderlab.commands.lint_record).
+was (target: <= 0.5 x bare glslang); "touched" is warm over a copy of the files whose times are
+set anew before each run (a ``touch``, a fresh checkout): each file is read and hashed again,
+none linted. The files are written RACY_SECONDS before the warm cache is filled: a record trusts
+only file times older than that (shaderlab.commands.lint_record).
 
 All commands of one repeat run back to back, round-robin, so that a busy machine slows them
 alike; figures are the best of N wall times, and the median.
@@ -243,15 +245,34 @@ def cache_commands(commands: dict[str, tuple[list[str], dict[str, str] | None]],
     of shaderlab's code and of glslang, hashed once per installation, stay)."""
     before: dict[str, Callable[[], None]] = {}
     env = {k: v for k, v in env.items() if k != NO_CACHE_VAR}
+    copies = {paired: _copy(files, tmp / f"touched-{paired}") for paired, files in corpora.items()}
     time.sleep(RACY_SECONDS)  # the files' times old enough for a record to trust them
     for paired, files in corpora.items():
         warm, writing = tmp / f"warm-cache-{paired}", tmp / f"writing-cache-{paired}"
+        touched = tmp / f"touched-cache-{paired}"
         wall_time([*lint, *files], cache_env(env, warm))  # fills it
         wall_time([*lint, *files], cache_env(env, writing))
+        wall_time([*lint, *copies[paired]], cache_env(env, touched))
         commands[f"warm {paired}"] = ([*lint, *files], cache_env(env, warm))
         commands[f"writing {paired}"] = ([*lint, *files], cache_env(env, writing))
+        commands[f"touched {paired}"] = ([*lint, *copies[paired]], cache_env(env, touched))
         before[f"writing {paired}"] = lambda folder=writing: _empty(folder)
+        before[f"touched {paired}"] = lambda names=copies[paired]: _touch(names)
     return before
+
+
+def _copy(files: list[str], folder: Path) -> list[str]:
+    folder.mkdir()
+    for name in files:
+        shutil.copyfile(name, folder / Path(name).name)
+    return [str(folder / Path(name).name) for name in files]
+
+
+def _touch(files: list[str]) -> None:
+    """New times for every file, a different second each run; the content stays."""
+    when = time.time() - 10 - time.monotonic() % 1000
+    for name in files:
+        os.utime(name, (when, when))
 
 
 def _empty(cache: Path) -> None:
@@ -305,9 +326,12 @@ def report_cache(times: dict[str, list[float]], count: int) -> int:
                (f"bare {paired}", f"lint {paired} {BACKENDS[0]} {CACHES[0]}", f"writing {paired}",
                 f"warm {paired}")}
         bare_cpu, cold_cpu, writing_cpu, warm_cpu = cpu.values()
+        touched, touched_cpu = min(times[f"touched {paired}"]), min(times[f"touched {paired} cpu"])
         print(f"    {'':12}  CPU time (best): bare {bare_cpu * 1000:.1f} ms, cold {cold_cpu * 1000:.1f}, "
               f"writing {writing_cpu * 1000:.1f} = {writing_cpu / cold_cpu:4.2f} x cold, warm "
               f"{warm_cpu * 1000:.1f} = {warm_cpu / bare_cpu:4.2f} x bare")
+        print(f"    {'':12}  every file touched (read and hashed, none linted): {_ms(times, f'touched {paired}')} "
+              f"= {touched / bare:4.2f} x bare; CPU {touched_cpu * 1000:.1f} ms = {touched_cpu / bare_cpu:4.2f} x bare")
         ok = ok and warm / bare <= 0.5
     start, start_cpu = min(times["python start"]), min(times["python start cpu"])
     print(f"    python -c pass {_ms(times, 'python start')} = {start / min(times['bare False']):4.2f} x bare "
