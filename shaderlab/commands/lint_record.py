@@ -131,8 +131,10 @@ def replay(arguments: Sequence[str]) -> Replay | None:
         if payload is None:
             return None
         inputs, out, err, code = marshal.loads(payload)
+        if not (isinstance(out, str) and isinstance(err, str) and isinstance(code, int)):
+            return None
         checked = _check(inputs)
-    except (OSError, ValueError, TypeError, EOFError, AssertionError):  # not a record: the full run
+    except (OSError, ValueError, TypeError, EOFError, IndexError):  # not a record: the full run
         return None
     if checked is None:
         return None
@@ -175,8 +177,7 @@ def _check(inputs: tuple[Item, ...]) -> tuple[Item, ...] | None:
     fresh: list[Item] | None = None
     limit = time.time_ns() - int(RACY_SECONDS * 1e9)
     for index, item in enumerate(inputs):
-        kind, name = item[0], item[1]
-        assert isinstance(name, str)
+        kind, name = item[0], str(item[1])
         if kind == "e":
             if _mode(name) != item[2]:
                 return None
