@@ -339,3 +339,15 @@ def test_a_file_a_declared_programs_glob_comes_to_match_runs_in_full(
     where.write_text(VERTEX.replace("vExtra = position;\n", ""))
     after = lint(capsys, "shaders/phong.frag")
     assert len(full) == 2 and after == uncached(capsys, "shaders/phong.frag") and after != before
+
+
+def test_a_modification_time_in_the_future_does_not_stop_the_record(
+        project: Path, full: list[list[str]], capsys: pytest.CaptureFixture[str]) -> None:
+    future = time.time() + 3600  # as tar leaves files made on a machine whose clock is ahead
+    os.utime(project / "shaders" / "broken.frag", (future, future))
+    expected = lint(capsys, "shaders")
+    assert lint(capsys, "shaders") == expected and len(full) == 1
+    _edit(project / "shaders" / "broken.frag", "lightColour", "lightColoux")
+    # the same size and modification time: the change time tells
+    os.utime(project / "shaders" / "broken.frag", (future, future))
+    assert lint(capsys, "shaders") == uncached(capsys, "shaders") != expected

@@ -12,9 +12,11 @@ names), and the record is rewritten with the new stat. Any other change, or a re
 not read as one, falls back to the full run, whose per-file entries still spare the unchanged
 files a compile.
 
-A stat is trusted only when the file's times are RACY_SECONDS older than the start of the run that
-recorded it: a file changed during that run, or within the resolution of its file system's
-clock, may keep its size and times, so a run that read one records nothing. Only plain runs are
+A stat is trusted only when the file's change time is RACY_SECONDS older than the start of the
+run that recorded it: a file changed during that run, or within the resolution of its file
+system's clock, may keep its size and times, so a run that read one records nothing. (The change
+time, not the modification time: every write sets it from this machine's clock, and no tool sets
+it back, where ``tar`` or ``touch -d`` may put a modification time in the future.) Only plain runs are
 recorded: any option but ``--format``, ``--strict`` and ``--verbose`` (``--output``, ``--fix``,
 ``--diff``, ``--driver``, ``--stage``), a run with a file it could not check, a cache folder
 set in ``[tool.shaderlab]`` (``cache-dir``: finding it needs the configuration) or a cache that
@@ -154,7 +156,7 @@ def record(run: Run, sources: Sources, started: float, code: int, out: str, err:
     for kind, names in (("f", sources.files), ("d", sources.folders), ("s", sources.code)):
         for name in names:
             found = _stat(name)
-            if found is not None and max(found[2], found[3]) >= limit:
+            if found is not None and found[3] >= limit:
                 return False  # changed during the run, or too recently to trust its stat
             if kind == "s":
                 if found is None:
@@ -187,7 +189,7 @@ def _check(inputs: tuple[Item, ...]) -> tuple[Item, ...] | None:
             continue
         if kind == "s" or found is None or _state(str(kind), name) != item[3]:
             return None
-        if _stat(name) != found or max(found[2], found[3]) >= limit:
+        if _stat(name) != found or found[3] >= limit:
             continue  # the same content, but a stat not to trust yet: read again next time
         fresh = list(inputs) if fresh is None else fresh
         fresh[index] = (kind, name, found, item[3])
