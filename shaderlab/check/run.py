@@ -1,25 +1,20 @@
 """Check one spec: compile, bind, run on the GPU (in a child process), compare with the reference."""
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
 from shaderlab.compare.expect import Expectations, expectations, model_quantities
 from shaderlab.compare.results import FAILED, PropertyResult, SpecResult
 from shaderlab.compare.verdict import compare_outputs, result_of, spec_result
-from shaderlab.compile import (
-    Compiled,
-    CompileFailed,
-    Compiler,
-    compile_for_check,
-    declare,
-    find_compiler,
-)
+from shaderlab.compile import Compiled, CompileFailed, Compiler, declare, find_compiler
+from shaderlab.compile.check_cache import compile_cached
 from shaderlab.compile.project import gl_source, project_options
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.errors import ShaderlabError, SpecError, UsageError
@@ -33,6 +28,9 @@ from shaderlab.glsl.types import Reflection, Variable
 from shaderlab.sandbox.worker import Workers
 from shaderlab.spec import Spec, load_spec
 from shaderlab.spec.cases import CaseTable, build_cases, uniform_values
+
+if TYPE_CHECKING:
+    from shaderlab.compile.cache import Store
 
 DEFAULT_TIMEOUT_S = 10.0
 
@@ -48,6 +46,8 @@ class CheckOptions:
     profile: str | None = None  # Hypothesis profile (shaderlab.properties.profiles); None: the default
     # Warm GPU workers (shaderlab.check.workers) that run the GPU jobs; None: a child per job.
     workers: Workers | None = field(default=None, compare=False)
+    # The persistent store of compiles (shaderlab.compile.check_cache); None: compile every run.
+    cache: Store | None = field(default=None, compare=False)
 
 
 def with_overrides(spec: Spec, overrides: Mapping[Stage, Path]) -> Spec:
@@ -78,7 +78,7 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
         return _check_linked_program(spec, options, compiler)
     stage, path = next(iter(spec.shaders.items()))
     compile_options = project_options(spec.path, [path])
-    once = compile_for_check(compiler, [(stage, path)], compile_options)
+    once = compile_cached(options.cache, compiler, [(stage, path)], compile_options)
     compiled = list(once.diagnostics[path])
     active = _reflection(spec, once, "compile error")
     if isinstance(active, SpecResult):
@@ -132,18 +132,27 @@ def _overlapped(start_gpu: Callable[[], Callable[[], T]], reference: Callable[[]
     pipe. In-process runs (no child) stay on this thread, which owns the GL context."""
     if not options.isolate:
         return start_gpu()(), reference()
-    from concurrent.futures import ThreadPoolExecutor
-
     wait = start_gpu()
-    pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="shaderlab-gpu-wait")
-    try:
-        waiting = pool.submit(wait)
-        expected = reference()
-        return waiting.result(), expected
-    finally:
-        # On Ctrl-C this thread must not wait for the child's outcome: the child dies with
-        # this process (the sandbox's death signal), and the interrupt ends the run now.
-        pool.shutdown(wait=False)
+    outcome: list[tuple[bool, Any]] = []
+
+    def waiting() -> None:
+        try:
+            outcome.append((True, wait()))
+        except BaseException as error:  # noqa: BLE001 - raised again on this thread
+            outcome.append((False, error))
+
+    # A daemon thread (not concurrent.futures: its import costs a one-spec check ~5 ms): on
+    # Ctrl-C this thread does not wait for the child's outcome; the child dies with this
+    # process (the sandbox's death signal), and the interrupt ends the run now.
+    thread = threading.Thread(target=waiting, name="shaderlab-gpu-wait", daemon=True)
+    thread.start()
+    expected = reference()
+    thread.join()
+    done, value = outcome[0]
+    if not done:
+        raise value
+    result: T = value
+    return result, expected
 
 
 def _start_with_properties(spec: Spec, job: ExecuteJob, options: CheckOptions, declared: Declarations,
@@ -192,7 +201,7 @@ def _check_linked_program(spec: Spec, options: CheckOptions, compiler: Compiler)
 
     files = [(Stage.VERTEX, spec.shaders[Stage.VERTEX]), (Stage.FRAGMENT, spec.shaders[Stage.FRAGMENT])]
     compile_options = project_options(spec.path, [path for _, path in files])
-    once = compile_for_check(compiler, files, compile_options)
+    once = compile_cached(options.cache, compiler, files, compile_options)
     compiled = [d for diagnostics in once.diagnostics.values() for d in diagnostics]
     linked = _reflection(spec, once, "link error")
     if isinstance(linked, SpecResult):

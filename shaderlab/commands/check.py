@@ -5,6 +5,7 @@ import argparse
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from shaderlab.errors import (
     EXIT_FINDINGS,
@@ -16,6 +17,9 @@ from shaderlab.errors import (
 from shaderlab.glsl.stages import Stage, parse_stage_name
 from shaderlab.sandbox.fork import cpu_seconds
 from shaderlab.sandbox.worker import Workers
+
+if TYPE_CHECKING:
+    from shaderlab.compile.cache import Store
 
 HELP = "run shaders for real and compare their outputs with the NumPy lighting reference"
 SPEC_SUFFIXES = (".yaml", ".yml")
@@ -40,6 +44,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=("text", "json", "junit"), default="text")
     parser.add_argument("--output", "-o", type=Path, default=None, metavar="FILE",
                         help="write the report to FILE instead of standard output")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="neither read nor write the cache of compiles (docs/check.md#cache)")
 
 
 def _count(text: str) -> int:
@@ -131,18 +137,20 @@ def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     return found, errors
 
 
-# What the check of a spec loads: imported before the GPU worker is forked, so that it shares them.
-CHECK_MODULES = ("shaderlab.check.run", "shaderlab.compile", "shaderlab.report.check_formats")
+# OpenBLAS starts a thread per core when numpy loads, and they spin: ~80 ms of CPU in this
+# process and as much in the GPU worker, on the cores their start-ups share. check's arrays are
+# batched small vectors and matrices, which no BLAS thread speeds up. A value the user set stays.
+BLAS_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
 
 
 def run(args: argparse.Namespace) -> int:
     from shaderlab.check.workers import gpu_workers
-    from shaderlab.sandbox.job import preload
 
-    # The GPU worker is forked after the imports, which it shares with this process (a fork
-    # copies them), and before the specs are loaded, the shaders compiled and the cases built,
-    # which its EGL context and the driver's start overlap on the second core.
-    preload(*CHECK_MODULES)
+    if "numpy" not in sys.modules and not any(os.environ.get(name) for name in BLAS_THREAD_VARS):
+        os.environ["OPENBLAS_NUM_THREADS"] = "1"
+    # The GPU worker is forked first: its imports (numpy, moderngl, shaderlab.execute), its EGL
+    # context and the driver's start run on the second core while this process imports the
+    # checker, loads the specs, compiles the shaders and builds the cases.
     workers = gpu_workers()
     workers.start()
     try:
@@ -169,8 +177,9 @@ def _run(args: argparse.Namespace, workers: Workers) -> int:
         from shaderlab.properties.profiles import check_profile
 
         check_profile(args.profile)
+    store = None if args.no_cache else open_store(specs)
     options = CheckOptions(samples=args.samples, seed=args.seed, timeout=args.timeout,
-                           examples=args.examples, profile=args.profile, workers=workers)
+                           examples=args.examples, profile=args.profile, workers=workers, cache=store)
     results = []
     for spec in specs:
         try:
@@ -190,8 +199,33 @@ def _run(args: argparse.Namespace, workers: Workers) -> int:
     else:
         sys.stdout.write(report)
         sys.stdout.flush()  # the report first, then the errors on stderr
+    if store is not None and store.warning is not None:
+        print(f"shaderlab: warning: {store.warning}", file=sys.stderr)
     for line in errors:
         print(f"shaderlab: error: {line}", file=sys.stderr)
     if errors:
         return EXIT_USAGE
     return EXIT_FINDINGS if any(not r.passed for r in results) else EXIT_OK
+
+
+def open_store(specs: list[Path]) -> Store | None:
+    """The store of the specs' compiles: the cache folder lint uses for files there (the nearest
+    project's ``.shaderlab_cache``; ``cache`` and ``cache-dir`` of its [tool.shaderlab]), None
+    where SHADERLAB_NO_CACHE or ``cache = false`` turns it off."""
+    from shaderlab.compile.cache import (
+        Store,
+        cache_disabled,
+        cache_folder,
+        common_folder,
+    )
+    from shaderlab.compile.project import pyprojects_above
+
+    if cache_disabled() or not specs:
+        return None
+    common = common_folder([str(spec) for spec in specs])
+    enabled, configured = True, None
+    if pyprojects_above(common):  # only a pyproject.toml can configure it
+        from shaderlab.lint.config import cache_settings
+
+        enabled, configured = cache_settings(common)
+    return Store(cache_folder(common, configured)) if enabled else None

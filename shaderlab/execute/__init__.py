@@ -10,14 +10,15 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from shaderlab.execute.arrays import RunResult
-    from shaderlab.execute.context import ExecutionError, get_context
+    from shaderlab.execute.context import get_context
     from shaderlab.execute.driver import compile_with_driver, gl_info
+    from shaderlab.execute.errors import ExecutionError
     from shaderlab.execute.fragment import run_fragment
     from shaderlab.execute.program import DriverError, ShaderSource
     from shaderlab.execute.render import render_program
     from shaderlab.execute.vertex import run_vertex
 
-_WHERE = {"RunResult": "arrays", "ExecutionError": "context", "get_context": "context",
+_WHERE = {"RunResult": "arrays", "ExecutionError": "errors", "get_context": "context",
           "compile_with_driver": "driver", "gl_info": "driver", "run_fragment": "fragment",
           "DriverError": "program", "ShaderSource": "program", "render_program": "render",
           "run_vertex": "vertex"}

@@ -6,7 +6,10 @@ from __future__ import annotations
 
 import moderngl
 
-from shaderlab.errors import GLUnavailableError, ShaderlabError
+from shaderlab.errors import GLUnavailableError
+from shaderlab.execute.errors import (
+    ExecutionError as ExecutionError,  # re-exported: the runners raise it
+)
 from shaderlab.sandbox.job import forbid_fork
 
 INSTALL_HINT = "install Mesa's EGL and DRI drivers: apt-get install libegl1 libgl1-mesa-dri (Debian/Ubuntu)"
@@ -19,12 +22,6 @@ _LIBRARY_CHOICES: tuple[dict[str, str], ...] = ({"libgl": "libGL.so.1", "libegl"
 
 _context: moderngl.Context | None = None
 _keeper_fbo: moderngl.Framebuffer | None = None
-
-
-class ExecutionError(ShaderlabError):
-    """GL reported an error, or the values given cannot be fed to the shader."""
-
-    exit_code = 1
 
 
 def _create() -> moderngl.Context:

@@ -42,7 +42,7 @@ class ExecuteOutcome:
 
 def execute_job(job: ExecuteJob) -> ExecuteOutcome:
     from shaderlab.execute import ShaderSource, run_fragment, run_vertex
-    from shaderlab.execute.context import ExecutionError
+    from shaderlab.execute.errors import ExecutionError
 
     binding = job.binding
     source = ShaderSource(binding.stage, job.text, job.path)

@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from shaderlab.execute.context import ExecutionError
+from shaderlab.execute.errors import ExecutionError
 from shaderlab.glsl.scan import Declaration, scan_declarations
 from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.types import Variable, type_from_name

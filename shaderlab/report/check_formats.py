@@ -1,7 +1,6 @@
 """Formats for `shaderlab check` results: text for people, JSON for tools, JUnit for CI."""
 from __future__ import annotations
 
-import json
 import math
 import os
 from collections.abc import Callable, Sequence
@@ -162,6 +161,8 @@ def format_json(results: Sequence[SpecResult], errors: Sequence[str] = ()) -> st
     document = {"results": [_result_dict(r) for r in results], "errors": list(errors),
                 "summary": {"specs": len(results), "passed": passed, "failed": len(results) - passed,
                             "errors": len(errors)}}
+    import json  # only this format needs it: a text report never loads it
+
     return json.dumps(_json_safe(document), indent=2, allow_nan=False, default=_finite) + "\n"
 
 

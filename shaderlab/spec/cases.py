@@ -85,8 +85,8 @@ def build_cases(spec: Spec, samples: int | None = None, seed: int | None = None)
                         path=str(spec.path), line=None if given else spec.line_of.get("samples"),
                         hint=("--samples " if given else "samples: ") + f"{MAX_SAMPLES:,}".replace(",", "")
                         + " or fewer; run several seeds (--seed) for more")
-    rng = np.random.default_rng(spec.seed if seed is None else seed)
     base = {**spec.uniforms, **spec.inputs}
+    rng = _generator(spec.seed if seed is None else seed, [base, *(case.values for case in spec.cases)])
     has_domains = any(value.domain is not None for value in spec.inputs.values())
     blocks: list[dict[str, np.ndarray]] = []
     for case in spec.cases:
@@ -104,13 +104,22 @@ def build_cases(spec: Spec, samples: int | None = None, seed: int | None = None)
 
 def uniform_values(spec: Spec) -> dict[str, np.ndarray]:
     """The spec's uniforms (and helper values), one value each: shape (*shape)."""
-    rng = np.random.default_rng(spec.seed)
+    rng = _generator(spec.seed, [spec.uniforms])
     return {name: array[0] for name, array in evaluate_values(spec, spec.uniforms, 1, rng).items()}
 
 
+def _generator(seed: int | None, definitions: Sequence[Mapping[str, Value]]) -> np.random.Generator | None:
+    """The seeded generator the domains among ``definitions`` draw from; None where no value has
+    a domain (numpy.random then stays unimported: a spec of given cases draws nothing)."""
+    if not any(value.domain is not None for values in definitions for value in values.values()):
+        return None
+    return np.random.default_rng(seed)
+
+
 def evaluate_values(spec: Spec, definitions: Mapping[str, Value], count: int,
-                    rng: np.random.Generator) -> dict[str, np.ndarray]:
-    """Every definition as (count, *shape), in dependency order; errors name the value's line."""
+                    rng: np.random.Generator | None) -> dict[str, np.ndarray]:
+    """Every definition as (count, *shape), in dependency order; errors name the value's line.
+    ``rng``: what the domains draw from (None only where none of ``definitions`` has one)."""
     evaluator = _Evaluator(spec, definitions, count, rng)
     for name in definitions:
         evaluator.compute(name)
@@ -125,7 +134,7 @@ class _Evaluator:
     """
 
     def __init__(self, spec: Spec, definitions: Mapping[str, Value], count: int,
-                 rng: np.random.Generator) -> None:
+                 rng: np.random.Generator | None) -> None:
         self.spec, self.definitions, self.count, self.rng = spec, definitions, count, rng
         self.done: dict[str, np.ndarray] = {}
         self.visiting: set[str] = set()
@@ -206,7 +215,7 @@ def _size(shape: tuple[int, ...]) -> str:
     return "a " + "x".join(str(n) for n in shape) + " matrix"
 
 
-def _compute(value: Value, count: int, rng: np.random.Generator, compute, known) -> np.ndarray:  # type: ignore[no-untyped-def]
+def _compute(value: Value, count: int, rng: np.random.Generator | None, compute, known) -> np.ndarray:  # type: ignore[no-untyped-def]
     if value.constant is not None:
         return value.constant[None, ...]
     if value.expression is not None:
@@ -219,7 +228,7 @@ def _compute(value: Value, count: int, rng: np.random.Generator, compute, known)
             except _PerCase:
                 pass  # the values it read so far are computed; the full run reads them in order
         return np.asarray(evaluate(value.expression, compute, known), dtype=np.float64)
-    assert value.domain is not None
+    assert value.domain is not None and rng is not None
     return value.domain.sample(rng, count, compute)
 
 
