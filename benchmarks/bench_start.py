@@ -8,7 +8,9 @@ all alike), best and median of N:
   process that imports moderngl and numpy, makes an EGL context, links the same shader, draws the
   one pixel, reads it back and compares it. Goal: at most 1.3 x the plain process. Both with this
   environment's bytecode as it is, and with a warm bytecode cache (``PYTHONPYCACHEPREFIX`` in a
-  temporary folder), as after ``pip install``.
+  temporary folder), as after ``pip install``; each with a warm cache of compiles (the spec
+  checked before, as a user checks again) and a cold one (an empty cache folder before every
+  run: the compile, and writing its entry).
 - ``python -m shaderlab check shader_specs/`` (the shipped specs) as one process, and with
   ``--examples 0``. Goal: at most 4 s.
 - ``check_spec`` in this process, specs one after another (``--examples 0``): with the GPU jobs
@@ -24,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -75,9 +78,14 @@ sys.exit(0 if np.allclose(pixel, case[0, 2:], atol=1e-6) else 1)
 """
 
 
-def environment(pycache: Path | None = None, root: Path = ROOT) -> dict[str, str]:
+def environment(pycache: Path | None = None, root: Path = ROOT, cache: Path | None = None) -> dict[str, str]:
+    """``cache``: the folder of check's cache of compiles (shaderlab.compile.check_cache); a
+    folder named ``cold`` is emptied before every run (timed does it)."""
     env = {**os.environ, "PYTHONPATH": str(root),
            "PATH": os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")}
+    env.pop("SHADERLAB_NO_CACHE", None)
+    if cache is not None:
+        env["SHADERLAB_CACHE_DIR"] = str(cache)
     if pycache is not None:
         env["PYTHONPYCACHEPREFIX"] = str(pycache)
         env.pop("PYTHONDONTWRITEBYTECODE", None)
@@ -85,6 +93,9 @@ def environment(pycache: Path | None = None, root: Path = ROOT) -> dict[str, str
 
 
 def timed(command: list[str], env: dict[str, str], ok: tuple[int, ...] = (0,)) -> float:
+    cache = env.get("SHADERLAB_CACHE_DIR")
+    if cache is not None and Path(cache).name == "cold":
+        shutil.rmtree(cache, ignore_errors=True)
     started = time.perf_counter()
     done = subprocess.run(command, env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     seconds = time.perf_counter() - started
@@ -129,23 +140,31 @@ def main() -> None:
         (work / "one.yaml").write_text(SPEC)
         (work / "plain.py").write_text(PLAIN)
         cache = work / "pycache"
+        warm, cold = work / "compiles" / "warm", work / "compiles" / "cold"
         plain = [sys.executable, str(work / "plain.py"), str(work / "one.frag")]
         check = [sys.executable, "-m", "shaderlab", "check", str(work / "one.yaml")]
-        timed(check, environment(cache))  # fills the bytecode cache
+        timed(check, environment(cache, cache=warm))  # fills the bytecode cache and the compiles'
+        timed(check, environment(cache=warm))
         timed(plain, environment(cache))
         print(f"one spec, one case ({os.cpu_count()} cores, {args.repeat} repeats, in turns; "
               f"load average {os.getloadavg()[0]:.1f})")
-        commands = {"plain": (plain, environment(), (0,)), "check": (check, environment(), (0,)),
+        commands = {"plain": (plain, environment(), (0,)),
+                    "check": (check, environment(cache=warm), (0,)),
+                    "check, cold compiles": (check, environment(cache=cold), (0,)),
                     "plain, bytecode cache": (plain, environment(cache), (0,)),
-                    "check, bytecode cache": (check, environment(cache), (0,))}
+                    "check, bytecode cache": (check, environment(cache, cache=warm), (0,)),
+                    "check, bytecode cache, cold compiles": (check, environment(cache, cache=cold), (0,))}
         if args.against is not None:
             commands[f"check of {args.against}"] = (check, environment(root=args.against.resolve()), (0,))
         one = measure(commands, args.repeat)
         for name, seconds in one.items():
             show(name, seconds)
         ratio_line("check / plain", one["check"], one["plain"], ONE_CASE_GOAL)
+        ratio_line("check / plain, cold compiles", one["check, cold compiles"], one["plain"], ONE_CASE_GOAL)
         ratio_line("check / plain, bytecode cache", one["check, bytecode cache"], one["plain, bytecode cache"],
                    ONE_CASE_GOAL)
+        ratio_line("check / plain, bytecode, cold compiles", one["check, bytecode cache, cold compiles"],
+                   one["plain, bytecode cache"], ONE_CASE_GOAL)
         if args.against is not None:
             ratio_line(f"check of {args.against} / plain", one[f"check of {args.against}"], one["plain"],
                        ONE_CASE_GOAL)

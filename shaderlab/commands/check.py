@@ -45,7 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--output", "-o", type=Path, default=None, metavar="FILE",
                         help="write the report to FILE instead of standard output")
     parser.add_argument("--no-cache", action="store_true",
-                        help="neither read nor write the cache of compiles (docs/check.md#cache)")
+                        help="neither read nor write the cache of compiles (docs/specs.md#the-cache-of-compiles)")
 
 
 def _count(text: str) -> int:
