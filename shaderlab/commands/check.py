@@ -143,14 +143,21 @@ def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
 BLAS_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
 
 
+# What both this process and the GPU worker import (numpy; the job records, whose bindings hold
+# the spec's values): loaded once, before the fork, which copies them.
+SHARED_MODULES = ("shaderlab.execute.job",)
+
+
 def run(args: argparse.Namespace) -> int:
     from shaderlab.check.workers import gpu_workers
+    from shaderlab.sandbox.job import preload
 
     if "numpy" not in sys.modules and not any(os.environ.get(name) for name in BLAS_THREAD_VARS):
         os.environ["OPENBLAS_NUM_THREADS"] = "1"
-    # The GPU worker is forked first: its imports (numpy, moderngl, shaderlab.execute), its EGL
-    # context and the driver's start run on the second core while this process imports the
-    # checker, loads the specs, compiles the shaders and builds the cases.
+    # The GPU worker is forked after the shared imports and before the rest: its own imports
+    # (moderngl, the runners), its EGL context and the driver's start run on the second core
+    # while this process imports the checker, loads the specs, compiles and builds the cases.
+    preload(*SHARED_MODULES)
     workers = gpu_workers()
     workers.start()
     try:

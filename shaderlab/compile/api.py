@@ -119,21 +119,30 @@ def compile_for_check(compiler: Compiler, files: Program, options: Options | Non
     found = None if key is None else memo.PROGRAMS.get(key)
     if found is not None:
         return found
-    compiled = _compile_for_check(compiler, files, options)
+    # The key holds the bytes it read: the compile reads no file again.
+    compiled = _compile_for_check(compiler, files, options, None if key is None else [k[3] for k in key])
     if key is not None:
         memo.remember(key, compiled)
     return compiled
 
 
-def _compile_for_check(compiler: Compiler, files: Program, options: Options | None) -> Compiled:
+def _compile_for_check(compiler: Compiler, files: Program, options: Options | None,
+                       sources: list[bytes] | None) -> Compiled:
     if not compiler.library or needs_options([path for _, path in files], options):
         return _separately(compiler, files, options)
     from shaderlab.compile.inprocess import compile_once_in_process
     from shaderlab.compile.libglslang import can_fork
 
-    if not can_fork() or not compiles_as_alone(files):
+    if not can_fork():
         return _separately(compiler, files, options)
-    once = compile_once_in_process(compiler, files)
+    if sources is None:
+        try:
+            sources = [path.read_bytes() for _, path in files]
+        except OSError:  # glslangValidator reports the unreadable file
+            return _separately(compiler._replace(library=None), files, options)
+    if not _same_alone(sources):
+        return _separately(compiler, files, options)
+    once = compile_once_in_process(compiler, files, sources)
     if once is None:  # a crash, a limit or an unreadable file: glslangValidator says which
         return _separately(compiler._replace(library=None), files, options)
     diagnostics, texts, reflection = once
@@ -150,12 +159,16 @@ def compiles_as_alone(files: Program) -> bool:
     """Whether each of ``files`` compiles in their program as on its own, so that the program's
     compile gives each file's own messages and AST: not so where a file without #version is read
     as ES for its program's sake (shaderlab.compile.options.default_version)."""
-    from shaderlab.compile.options import same_alone
-
     try:
         sources = [path.read_bytes() for _, path in files]
     except OSError:
         return True  # compile_once_in_process leaves an unreadable file to glslangValidator
+    return _same_alone(sources)
+
+
+def _same_alone(sources: Sequence[bytes]) -> bool:
+    from shaderlab.compile.options import same_alone
+
     return all(same_alone(source, sources) for source in sources)
 
 

@@ -291,19 +291,22 @@ def reflect_in_process(compiler: Compiler, shaders: Program) -> Reflection | Non
 Once = tuple[Checked, dict[Path, str], "Reflection | CompileFailed | None"]
 
 
-def compile_once_in_process(compiler: Compiler, files: Program) -> Once | None:
+def compile_once_in_process(compiler: Compiler, files: Program,
+                            read: Sequence[bytes] | None = None) -> Once | None:
     """Everything check needs of ``files`` (one program) from ONE forked child, instead of a
     child for check_in_process and another for reflect_in_process: Glslang.reflection compiles
     each file with ShCompile and ``-i`` besides linking, the very call check_in_process makes for
     a file on its own, so those logs are the singles' messages and ASTs; the link log and the
     dump serve the reflection only, as in reflect_in_process. None where the library cannot
     answer: no fork possible now (libglslang.can_fork; the dump writes to fd 1), an unreadable
-    file, a crash or a limit (the process backend reports those)."""
+    file, a crash or a limit (the process backend reports those). ``read``: the files' bytes,
+    where the caller has read them already."""
     from shaderlab.compile.reflection import read_reflection
 
     assert compiler.library is not None
     try:
-        sources = tuple((stage, path.read_bytes()) for stage, path in files)
+        sources = tuple((stage, path.read_bytes() if read is None else read[index])
+                        for index, (stage, path) in enumerate(files))
     except OSError:
         return None
     glslang = load(compiler.library)
