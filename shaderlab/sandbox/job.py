@@ -25,9 +25,7 @@ import importlib
 import os
 import pickle
 import signal
-import subprocess
 import sys
-import traceback
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, TypeVar
@@ -96,6 +94,8 @@ def message(func: Callable[..., Any], args: tuple[Any, ...]) -> bytes:
     except MemoryError:
         return pickle.dumps(("memory", None))
     except Exception as error:  # noqa: BLE001 - the result or error would not pickle
+        import traceback  # a failure's path only: a GPU worker's parent never needs it
+
         traceback.print_exc()
         return pickle.dumps(("error", f"cannot send the result back: {one_line(error)}"))
 
@@ -183,6 +183,8 @@ def start_isolated(func: Callable[..., T], args: tuple[Any, ...], *, timeout: fl
 
 def _spawn(func: Callable[..., Any], args: tuple[Any, ...], limits: fork.Limits) -> fork.Child:
     """A fresh interpreter running spawned_main, given the job on its standard input."""
+    import subprocess  # only a process holding a GL context spawns: check's parent never does
+
     read_fd, write_fd = os.pipe()
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
     command = [sys.executable, "-c", "from shaderlab.sandbox.job import spawned_main; spawned_main()",

@@ -53,9 +53,9 @@ def parse_values(ctx: SpecContext, raw: Mapping[str, tuple[Any, int]], known: se
 
 def _value(ctx: SpecContext, name: str, raw: Any, line: int, known: set[str],
            allow_domains: bool) -> list[Value]:
-    from shaderlab.reference import MATERIALS
-
     if isinstance(raw, str):
+        from shaderlab.reference import MATERIALS  # only a string can name a preset
+
         if raw in MATERIALS and raw not in known:
             return _preset(name, raw, line)
         try:
