@@ -11,8 +11,6 @@ from typing import TYPE_CHECKING, Any, TypeVar
 import numpy as np
 
 from shaderlab.compare.expect import Expectations, expectations, model_quantities
-from shaderlab.compare.results import FAILED, PropertyResult, SpecResult
-from shaderlab.compare.verdict import compare_outputs, result_of, spec_result
 from shaderlab.compile import Compiled, CompileFailed, Compiler, declare, find_compiler
 from shaderlab.compile.check_cache import compile_cached
 from shaderlab.compile.project import gl_source, project_options
@@ -30,7 +28,11 @@ from shaderlab.spec import Spec, load_spec
 from shaderlab.spec.cases import CaseTable, build_cases, uniform_values
 
 if TYPE_CHECKING:
+    from shaderlab.compare.results import PropertyResult, SpecResult
     from shaderlab.compile.cache import Store
+
+# The comparison and its records (shaderlab.compare.verdict, .results) are imported where a result
+# is made: after the GPU job is handed over, while the worker shades, or on a failure's path.
 
 DEFAULT_TIMEOUT_S = 10.0
 
@@ -81,7 +83,7 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
     once = compile_cached(options.cache, compiler, [(stage, path)], compile_options)
     compiled = list(once.diagnostics[path])
     active = _reflection(spec, once, "compile error")
-    if isinstance(active, SpecResult):
+    if not isinstance(active, Reflection):
         return active
     declared = declare(compiler, stage, path, compile_options)  # the AST compile_for_check made
     table = build_cases(spec, options.samples, options.seed)
@@ -109,6 +111,9 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
             lambda: _start_with_properties(spec, job, options, declared, active.uniforms,
                                            used_inputs, model_inputs), expect, options)
         outcome, properties = both
+    from shaderlab.compare.results import FAILED
+    from shaderlab.compare.verdict import spec_result
+
     if isinstance(outcome, RunFailure):
         return spec_result(spec, status=FAILED, reason=outcome.reason, message=outcome.message,
                      cases=table.count, failed_cases=table.count,
@@ -147,6 +152,7 @@ def _overlapped(start_gpu: Callable[[], Callable[[], T]], reference: Callable[[]
     thread = threading.Thread(target=waiting, name="shaderlab-gpu-wait", daemon=True)
     thread.start()
     expected = reference()
+    import shaderlab.compare.verdict  # noqa: F401 - loaded while the GPU shades: the result needs it next
     thread.join()
     done, value = outcome[0]
     if not done:
@@ -181,6 +187,8 @@ def _start_with_properties(spec: Spec, job: ExecuteJob, options: CheckOptions, d
 
 def with_properties(result: SpecResult, properties: tuple[PropertyResult, ...]) -> SpecResult:
     """A failed property fails the spec; the cases' own verdict and reason come first."""
+    from shaderlab.compare.results import FAILED
+
     result = replace(result, properties=properties)
     failed = [p for p in properties if not p.passed]
     if not failed or not result.passed:
@@ -204,7 +212,7 @@ def _check_linked_program(spec: Spec, options: CheckOptions, compiler: Compiler)
     once = compile_cached(options.cache, compiler, files, compile_options)
     compiled = [d for diagnostics in once.diagnostics.values() for d in diagnostics]
     linked = _reflection(spec, once, "link error")
-    if isinstance(linked, SpecResult):
+    if not isinstance(linked, Reflection):
         return linked
     result = check_program(spec, compiler, lambda func, job: _execute(func, job, options),
                            compile_options)
@@ -219,6 +227,9 @@ def _reflection(spec: Spec, compiled: Compiled, link_reason: str) -> Reflection 
         return failure
     reflection = compiled.reflection
     if isinstance(reflection, CompileFailed):
+        from shaderlab.compare.results import FAILED
+        from shaderlab.compare.verdict import spec_result
+
         return spec_result(spec, status=FAILED, reason=link_reason, message=str(reflection),
                            diagnostics=tuple(reflection.diagnostics))
     assert reflection is not None  # None only where a file has a compile error
@@ -229,6 +240,9 @@ def _compile_failure(spec: Spec, diagnostics: Sequence[Diagnostic]) -> SpecResul
     errors = [d for d in diagnostics if d.severity is Severity.ERROR]
     if not errors:
         return None
+    from shaderlab.compare.results import FAILED
+    from shaderlab.compare.verdict import spec_result
+
     first = errors[0]
     return spec_result(spec, status=FAILED, reason="compile error",
                  message=f"{Path(first.path).name}:{first.line or '?'}: {first.message}",
@@ -297,6 +311,8 @@ def _run_notes(spec: Spec, outcome: ExecuteOutcome, active: Mapping[str, Variabl
 def _compare(spec: Spec, table: CaseTable, expected: Expectations, outcome: ExecuteOutcome,
              output_vars: Sequence[Variable], diagnostics: Sequence[Diagnostic],
              unwritten: Sequence[str] = ()) -> SpecResult:
+    from shaderlab.compare.verdict import compare_outputs, result_of
+
     inputs = [n for n in table.values if n in spec.inputs or any(n in c.values for c in spec.cases)]
     base = _base_uniforms(spec)
     comparison = compare_outputs(spec, table, expected, outcome.outputs, [v.name for v in output_vars], inputs,

@@ -169,7 +169,6 @@ def run(args: argparse.Namespace) -> int:
 def _run(args: argparse.Namespace, workers: Workers) -> int:
     from shaderlab.check.run import CheckOptions, check_spec
     from shaderlab.compile import find_compiler
-    from shaderlab.report.check_formats import CHECK_FORMATS
     from shaderlab.report.output import check_target, write_report
 
     overrides = parse_overrides(args.shader)
@@ -199,6 +198,10 @@ def _run(args: argparse.Namespace, workers: Workers) -> int:
     for stage in overrides:
         if results and not any(stage.value in r.shaders for r in results):
             errors.append(f"--shader {stage.value}=...: none of the specs has a {stage.value} stage")
+    # Imported once the specs ran: the records it formats (shaderlab.compare.results) load while
+    # the GPU shades (shaderlab.check.run._overlapped), not before the first job is handed over.
+    from shaderlab.report.check_formats import CHECK_FORMATS
+
     report = CHECK_FORMATS[args.format](results, errors)
     if args.output is not None:
         shaders = [Path(path) for result in results for path in result.shaders.values()]
