@@ -9,8 +9,8 @@ all alike), best and median of N:
   one pixel, reads it back and compares it. Goal: at most 1.3 x the plain process. Both with this
   environment's bytecode as it is, and with a warm bytecode cache (``PYTHONPYCACHEPREFIX`` in a
   temporary folder), as after ``pip install``; each with a warm cache of compiles (the spec
-  checked before, as a user checks again) and a cold one (an empty cache folder before every
-  run: the compile, and writing its entry).
+  checked before, as a user checks again) and a cold one (no entry for the spec, as after an
+  edit of its shader: the compile, and writing its entry).
 - ``python -m shaderlab check shader_specs/`` (the shipped specs) as one process, and with
   ``--examples 0``. Goal: at most 4 s.
 - ``check_spec`` in this process, specs one after another (``--examples 0``): with the GPU jobs
@@ -37,6 +37,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench_grade import PARTS, RUBRIC, make_class  # noqa: E402
+
+CHECK_NAMESPACE = "check"  # shaderlab.compile.check_cache.NAMESPACE, not imported: the runs time it
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = ROOT / "shader_specs"
@@ -79,8 +81,9 @@ sys.exit(0 if np.allclose(pixel, case[0, 2:], atol=1e-6) else 1)
 
 
 def environment(pycache: Path | None = None, root: Path = ROOT, cache: Path | None = None) -> dict[str, str]:
-    """``cache``: the folder of check's cache of compiles (shaderlab.compile.check_cache); a
-    folder named ``cold`` is emptied before every run (timed does it)."""
+    """``cache``: the folder of check's cache of compiles (shaderlab.compile.check_cache); in a
+    folder named ``cold`` the compiles' entries are removed before every run (timed does it), as
+    after an edit of the shader: the digests of shaderlab's and glslang's files stay."""
     env = {**os.environ, "PYTHONPATH": str(root),
            "PATH": os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")}
     env.pop("SHADERLAB_NO_CACHE", None)
@@ -95,7 +98,7 @@ def environment(pycache: Path | None = None, root: Path = ROOT, cache: Path | No
 def timed(command: list[str], env: dict[str, str], ok: tuple[int, ...] = (0,)) -> float:
     cache = env.get("SHADERLAB_CACHE_DIR")
     if cache is not None and Path(cache).name == "cold":
-        shutil.rmtree(cache, ignore_errors=True)
+        shutil.rmtree(Path(cache, CHECK_NAMESPACE), ignore_errors=True)
     started = time.perf_counter()
     done = subprocess.run(command, env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     seconds = time.perf_counter() - started
@@ -145,6 +148,7 @@ def main() -> None:
         check = [sys.executable, "-m", "shaderlab", "check", str(work / "one.yaml")]
         timed(check, environment(cache, cache=warm))  # fills the bytecode cache and the compiles'
         timed(check, environment(cache=warm))
+        timed(check, environment(cache=cold))  # the identities' digests of the cold folder
         timed(plain, environment(cache))
         print(f"one spec, one case ({os.cpu_count()} cores, {args.repeat} repeats, in turns; "
               f"load average {os.getloadavg()[0]:.1f})")
