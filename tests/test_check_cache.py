@@ -230,3 +230,15 @@ def test_a_warm_check_process_loads_no_glslang(tmp_path: Path) -> None:
                            capture_output=True, text=True, timeout=120) for _ in range(2)]
     assert [r.stdout.splitlines()[-1] for r in runs] == ["0 True False", "0 False False"]
     assert [r.stderr for r in runs] == ["", ""]
+
+
+def test_a_wrong_cache_setting_is_one_line_naming_the_file(
+        tmp_path: Path, cache: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("SHADERLAB_CACHE_DIR")
+    (tmp_path / "one.frag").write_text(FRAGMENT)
+    (tmp_path / "one.yaml").write_text(SPEC)
+    (tmp_path / "pyproject.toml").write_text('[tool.shaderlab]\ncache = "yes"\n')
+    code, out, err = run(capsys, str(tmp_path / "one.yaml"))
+    assert (code, out) == (2, "")
+    assert err == (f"shaderlab: error: {tmp_path}/pyproject.toml:2: [tool.shaderlab] cache: expected true or "
+                   "false, got 'yes'\n")
