@@ -13,8 +13,9 @@ from shaderlab.execute import get_context
 
 pytest_plugins = ("pytester",)
 
-# lint's cache of findings stays out of the other tests (they lint the same files again and again,
-# and some count glslang's work); tests/test_lint_cache.py turns it on where it tests it.
+# The cache (lint's findings, check's compiles) stays out of the other tests (they lint and check
+# the same files again and again, and some count glslang's work); tests/test_lint_cache.py and
+# tests/test_check_cache.py turn it on where they test it.
 os.environ.setdefault("SHADERLAB_NO_CACHE", "1")
 
 

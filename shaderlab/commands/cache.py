@@ -1,11 +1,12 @@
-"""``shaderlab cache clear|dir [PATH...]``: empty lint's cache of findings, or say where it is."""
+"""``shaderlab cache clear|dir [PATH...]``: empty the cache (lint's findings, check's compiles), or
+say where it is."""
 from __future__ import annotations
 
 import argparse
 
 from shaderlab.errors import EXIT_OK
 
-HELP = "empty the cache of lint findings (clear), or show where it is (dir)"
+HELP = "empty the cache of lint findings and check compiles (clear), or show where it is (dir)"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
