@@ -137,9 +137,10 @@ def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     return found, errors
 
 
-# OpenBLAS starts a thread per core when numpy loads, and they spin: ~80 ms of CPU in this
-# process and as much in the GPU worker, on the cores their start-ups share. check's arrays are
-# batched small vectors and matrices, which no BLAS thread speeds up. A value the user set stays.
+# OpenBLAS starts a thread per core when numpy loads, and they spin for a while: ~80 ms of CPU
+# (`import numpy`: 0.17-0.26 s of CPU, 0.09-0.12 s with one thread) on the core the GPU worker
+# starts on. check's arrays are batched small vectors and matrices, which no BLAS thread speeds
+# up. A value the user set stays.
 BLAS_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
 
 
