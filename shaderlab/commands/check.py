@@ -5,6 +5,7 @@ import argparse
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from shaderlab.errors import (
     EXIT_FINDINGS,
@@ -16,6 +17,9 @@ from shaderlab.errors import (
 from shaderlab.glsl.stages import Stage, parse_stage_name
 from shaderlab.sandbox.fork import cpu_seconds
 from shaderlab.sandbox.worker import Workers
+
+if TYPE_CHECKING:
+    from shaderlab.compile.cache import Store
 
 HELP = "run shaders for real and compare their outputs with the NumPy lighting reference"
 SPEC_SUFFIXES = (".yaml", ".yml")
@@ -40,6 +44,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=("text", "json", "junit"), default="text")
     parser.add_argument("--output", "-o", type=Path, default=None, metavar="FILE",
                         help="write the report to FILE instead of standard output")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="neither read nor write the cache of compiles (docs/specs.md#the-cache-of-compiles)")
 
 
 def _count(text: str) -> int:
@@ -131,18 +137,28 @@ def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     return found, errors
 
 
-# What the check of a spec loads: imported before the GPU worker is forked, so that it shares them.
-CHECK_MODULES = ("shaderlab.check.run", "shaderlab.compile", "shaderlab.report.check_formats")
+# OpenBLAS starts a thread per core when numpy loads, and they spin for a while: ~80 ms of CPU
+# (`import numpy`: 0.17-0.26 s of CPU, 0.09-0.12 s with one thread) on the core the GPU worker
+# starts on. check's arrays are batched small vectors and matrices, which no BLAS thread speeds
+# up. A value the user set stays.
+BLAS_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
+
+
+# What both this process and the GPU worker import (numpy; the job records, whose bindings hold
+# the spec's values): loaded once, before the fork, which copies them.
+SHARED_MODULES = ("shaderlab.execute.job",)
 
 
 def run(args: argparse.Namespace) -> int:
     from shaderlab.check.workers import gpu_workers
     from shaderlab.sandbox.job import preload
 
-    # The GPU worker is forked after the imports, which it shares with this process (a fork
-    # copies them), and before the specs are loaded, the shaders compiled and the cases built,
-    # which its EGL context and the driver's start overlap on the second core.
-    preload(*CHECK_MODULES)
+    if "numpy" not in sys.modules and not any(os.environ.get(name) for name in BLAS_THREAD_VARS):
+        os.environ["OPENBLAS_NUM_THREADS"] = "1"
+    # The GPU worker is forked after the shared imports and before the rest: its own imports
+    # (moderngl, the runners), its EGL context and the driver's start run on the second core
+    # while this process imports the checker, loads the specs, compiles and builds the cases.
+    preload(*SHARED_MODULES)
     workers = gpu_workers()
     workers.start()
     try:
@@ -154,7 +170,6 @@ def run(args: argparse.Namespace) -> int:
 def _run(args: argparse.Namespace, workers: Workers) -> int:
     from shaderlab.check.run import CheckOptions, check_spec
     from shaderlab.compile import find_compiler
-    from shaderlab.report.check_formats import CHECK_FORMATS
     from shaderlab.report.output import check_target, write_report
 
     overrides = parse_overrides(args.shader)
@@ -169,8 +184,9 @@ def _run(args: argparse.Namespace, workers: Workers) -> int:
         from shaderlab.properties.profiles import check_profile
 
         check_profile(args.profile)
+    store = None if args.no_cache else open_store(specs)
     options = CheckOptions(samples=args.samples, seed=args.seed, timeout=args.timeout,
-                           examples=args.examples, profile=args.profile, workers=workers)
+                           examples=args.examples, profile=args.profile, workers=workers, cache=store)
     results = []
     for spec in specs:
         try:
@@ -183,6 +199,10 @@ def _run(args: argparse.Namespace, workers: Workers) -> int:
     for stage in overrides:
         if results and not any(stage.value in r.shaders for r in results):
             errors.append(f"--shader {stage.value}=...: none of the specs has a {stage.value} stage")
+    # Imported once the specs ran: the records it formats (shaderlab.compare.results) load while
+    # the GPU shades (shaderlab.check.run._overlapped), not before the first job is handed over.
+    from shaderlab.report.check_formats import CHECK_FORMATS
+
     report = CHECK_FORMATS[args.format](results, errors)
     if args.output is not None:
         shaders = [Path(path) for result in results for path in result.shaders.values()]
@@ -190,8 +210,33 @@ def _run(args: argparse.Namespace, workers: Workers) -> int:
     else:
         sys.stdout.write(report)
         sys.stdout.flush()  # the report first, then the errors on stderr
+    if store is not None and store.warning is not None:
+        print(f"shaderlab: warning: {store.warning}", file=sys.stderr)
     for line in errors:
         print(f"shaderlab: error: {line}", file=sys.stderr)
     if errors:
         return EXIT_USAGE
     return EXIT_FINDINGS if any(not r.passed for r in results) else EXIT_OK
+
+
+def open_store(specs: list[Path]) -> Store | None:
+    """The store of the specs' compiles: the cache folder lint uses for files there (the nearest
+    project's ``.shaderlab_cache``; ``cache`` and ``cache-dir`` of its [tool.shaderlab]), None
+    where SHADERLAB_NO_CACHE or ``cache = false`` turns it off."""
+    from shaderlab.compile.cache import (
+        Store,
+        cache_disabled,
+        cache_folder,
+        common_folder,
+    )
+    from shaderlab.compile.project import pyprojects_above
+
+    if cache_disabled() or not specs:
+        return None
+    common = common_folder([str(spec) for spec in specs])
+    enabled, configured = True, None
+    if pyprojects_above(common):  # only a pyproject.toml can configure it
+        from shaderlab.lint.config import cache_settings
+
+        enabled, configured = cache_settings(common)
+    return Store(cache_folder(common, configured)) if enabled else None
