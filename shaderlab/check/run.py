@@ -48,6 +48,10 @@ class CheckOptions:
     profile: str | None = None  # Hypothesis profile (shaderlab.properties.profiles); None: the default
     # Warm GPU workers (shaderlab.check.workers) that run the GPU jobs; None: a child per job.
     workers: Workers | None = field(default=None, compare=False)
+    # Shrink only the property failure a one-case report shows (grading's feedback): none when a
+    # named case fails, else the first failing property's. The cases are compared first, then
+    # the properties run (a GPU job of their own when isolated). Verdicts are the same either way.
+    shrink_shown: bool = False
 
 
 def with_overrides(spec: Spec, overrides: Mapping[Stage, Path]) -> Spec:
@@ -102,21 +106,28 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
         return expectations(spec, spec.model, table, prepared=prepared)
 
     properties: tuple[PropertyResult, ...] = ()
-    if spec.properties is None or options.examples == 0:
+    later = spec.properties is not None and options.examples != 0 and options.shrink_shown
+    if spec.properties is None or options.examples == 0 or later:
         outcome, expected = _overlapped(lambda: _start(execute_job, job, options), expect, options)
     else:
         both, expected = _overlapped(
             lambda: _start_with_properties(spec, job, options, declared, active.uniforms,
                                            used_inputs, model_inputs), expect, options)
         outcome, properties = both
+    failed = dict(cases=table.count, failed_cases=table.count, diagnostics=(*compiled, *binding.diagnostics))
     if isinstance(outcome, RunFailure):
-        return spec_result(spec, status=FAILED, reason=outcome.reason, message=outcome.message,
-                     cases=table.count, failed_cases=table.count,
-                     diagnostics=(*compiled, *binding.diagnostics))
+        return spec_result(spec, status=FAILED, reason=outcome.reason, message=outcome.message, **failed)
     diagnostics = (*compiled, *binding.diagnostics, *_run_notes(spec, outcome, active.uniforms))
     unwritten = [name for name in declared.outputs if name not in declared.used]
-    return with_properties(_compare(spec, table, expected, outcome, binding.output_vars, diagnostics, unwritten),
-                           properties)
+    result = _compare(spec, table, expected, outcome, binding.output_vars, diagnostics, unwritten)
+    if later:
+        named_fails = any(f.line is not None for f in result.failures)
+        ran = _properties_after(spec, job, options, declared, active.uniforms, used_inputs, model_inputs,
+                                named_fails)
+        if isinstance(ran, RunFailure):
+            return spec_result(spec, status=FAILED, reason=ran.reason, message=ran.message, **failed)
+        properties = ran
+    return with_properties(result, properties)
 
 
 T = TypeVar("T")
@@ -168,6 +179,26 @@ def _start_with_properties(spec: Spec, job: ExecuteJob, options: CheckOptions, d
         both = wait()
         return (both, ()) if isinstance(both, RunFailure) else both
     return result
+
+
+def _properties_after(spec: Spec, job: ExecuteJob, options: CheckOptions, declared: Declarations,
+                      active: Mapping[str, Variable], used: Sequence[str], helpers: Sequence[str],
+                      named_fails: bool) -> tuple[PropertyResult, ...] | RunFailure:
+    """options.shrink_shown: the properties once the cases are compared, shrinking only the
+    failure a one-case report shows (a failing named case is shown before any property's)."""
+    from shaderlab.properties.profiles import (
+        SHRINK_FIRST,
+        SHRINK_NONE,
+        RunSettings,
+        default_profile,
+    )
+    from shaderlab.properties.runner import PropertyJob, run_properties
+
+    run = RunSettings(options.profile or default_profile(), options.seed, options.examples,
+                      SHRINK_NONE if named_fails else SHRINK_FIRST)
+    ran: tuple[PropertyResult, ...] | RunFailure = _execute(
+        run_properties, PropertyJob(spec, job, declared, tuple(active), tuple(used), tuple(helpers), run), options)
+    return ran
 
 
 def with_properties(result: SpecResult, properties: tuple[PropertyResult, ...]) -> SpecResult:

@@ -59,6 +59,7 @@ class PartJob:
     files: dict[Stage, str]
     lint: bool  # run the linter (for deductions and for feedback on a failing part)
     config_from: str = ""  # the instructor's folder: its [tool.shaderlab] is the only one that counts
+    shrink_every_failure: bool = False  # as check does; the feedback is the same (only one case is shown)
 
 
 @dataclass(frozen=True)
@@ -80,8 +81,9 @@ def grade_part_job(job: PartJob) -> PartOutcome:
     compiler = find_compiler()
     overrides = {stage: Path(path) for stage, path in job.files.items()}
     # The derandomized profile whatever the environment (CI selects Hypothesis' own otherwise):
-    # the same submission gets the same shrunk case on a laptop, in CI and on Gradescope.
-    options = CheckOptions(isolate=False, profile=GRADING_PROFILE)
+    # the same submission gets the same shrunk case on a laptop, in CI and on Gradescope. Only
+    # the failure the feedback shows is shrunk (feedback.spec_lines shows one case).
+    options = CheckOptions(isolate=False, profile=GRADING_PROFILE, shrink_shown=not job.shrink_every_failure)
     checks: list[SpecResult | str] = []
     for spec in job.specs:
         try:
@@ -153,6 +155,9 @@ class GradeOptions:
     # Warm workers the parts run on (shaderlab.check.workers); None: a child per part
     # (grade_class makes a pool of ``jobs`` workers itself).
     workers: Workers | None = field(default=None, compare=False)
+    # Shrink every failing property, not only the one the feedback shows: the same scores and
+    # feedback, several times slower (tests compare the two).
+    shrink_every_failure: bool = False
 
 
 def grade_submission(rubric: Rubric, submission: Submission, options: GradeOptions = GradeOptions()) -> SubmissionResult:
@@ -169,7 +174,8 @@ def _grade_part(rubric: Rubric, part: Part, submission: Submission, paths: feedb
     if located.problem is not None:
         return replace(_failed(part, located.reason, located.problem), file_problem=located.problem)
     job = PartJob(tuple(str(s) for s in part.specs), {s: str(p) for s, p in located.files.items()},
-                  lint=True, config_from=str(rubric.path.parent))
+                  lint=True, config_from=str(rubric.path.parent),
+                  shrink_every_failure=options.shrink_every_failure)
     outcome = _run(job, part, rubric, options)
     if isinstance(outcome, str):
         reason, _, message = outcome.partition(": ")

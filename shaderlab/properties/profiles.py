@@ -25,6 +25,12 @@ HYPOTHESIS_CI = "ci"
 DATABASE_DIR = ".hypothesis/examples"
 
 PROFILES = (CI_PROFILE, DEV_PROFILE, HYPOTHESIS_CI)
+
+# Which failing properties Hypothesis shrinks (RunSettings.shrink). Shrinking changes no verdict,
+# only which failing example a property reports: the first one found, or the smallest.
+SHRINK_ALL = "all"
+SHRINK_FIRST = "first"  # in order, until one property reports a shrunk case: the one a report showing one case shows
+SHRINK_NONE = "none"  # a report that shows none of them (grading, when a named case fails)
 RANDOM_PROFILES = (DEV_PROFILE,)  # the others are derandomized
 
 
@@ -46,6 +52,7 @@ class RunSettings:
     profile: str = CI_PROFILE
     seed: int | None = None  # replay this run; None: derandomized, or a fresh seed if random
     examples: int | None = None  # None: the spec's own
+    shrink: str = SHRINK_ALL  # SHRINK_ALL, SHRINK_FIRST or SHRINK_NONE; failures a database replays always are
 
 
 def draw_seed(run: RunSettings) -> int | None:

@@ -43,7 +43,13 @@ from shaderlab.properties.checks import (
 )
 from shaderlab.properties.choices import Choices, with_one_row
 from shaderlab.properties.generate import Drawn, draw_examples, key
-from shaderlab.properties.profiles import RunSettings, draw_seed, stores_failures
+from shaderlab.properties.profiles import (
+    SHRINK_FIRST,
+    SHRINK_NONE,
+    RunSettings,
+    draw_seed,
+    stores_failures,
+)
 from shaderlab.properties.yaml_case import case_yaml
 from shaderlab.spec.cases import CaseTable, uniform_values
 from shaderlab.spec.model import Spec
@@ -191,7 +197,9 @@ class Tally:
         self.judged[identity] = result
 
 
-def run_property(evaluator: Evaluator, name: str) -> PropertyResult:
+def run_property(evaluator: Evaluator, name: str, shrink_failure: bool = True) -> PropertyResult:
+    """Draw and judge the property's examples; a failing one is shrunk, unless
+    ``shrink_failure`` is False: then the first failing example found is the one reported (the verdict is the same)."""
     settings_ = evaluator.spec.properties
     assert settings_ is not None
     prop = PROPERTIES[name]
@@ -237,6 +245,8 @@ def run_property(evaluator: Evaluator, name: str) -> PropertyResult:
         if index not in suspects:
             tally.add(example.batch, None, example.key)
         elif fails(example.batch):
+            if not shrink_failure and database is None:
+                return finish(None)
             from shaderlab.properties import shrink
 
             starts = _starts(plan, settings_.batch, example, last[0][1])
@@ -260,7 +270,7 @@ def _failure(evaluator: Evaluator, prop: Property, batch: Batch, result: Example
     if prop.name == "finite":  # no value is expected, only a finite one (not the NaN-zeroed output)
         case = replace(case, expected=[])
     index = int(case.case.rsplit(" ", 1)[-1]) - 1 if case.case.startswith("case ") else 0
-    values = {name: result.runs[0][name][index] for name in result.shown}
+    values = {name: _row(result.runs[0][name], index)[0] for name in result.shown}
     values = {name: v for name, v in values.items() if not _is_base(evaluator.base, name, v)}
     expect = None
     if prop.expected is not None and case.expected and not _reference_fails(evaluator, result, index):
@@ -284,12 +294,17 @@ def _reference_fails(evaluator: Evaluator, result: Example, index: int) -> bool:
     spec = evaluator.spec
     if spec.model is None:
         return False
-    single = {name: array[index:index + 1] for name, array in result.runs[0].items()}
+    single = {name: _row(array, index) for name, array in result.runs[0].items()}
     table = case_table(single, 1)
     expected = expectations(spec, spec.model, table, explicit=False)
-    outputs = {name: array[index:index + 1] for name, array in result.outputs[0].items()}
+    outputs = {name: _row(array, index) for name, array in result.outputs[0].items()}
     comparison = compare_outputs(spec, table, expected, outputs, evaluator.declared_outputs, (), {})
     return bool(comparison.failed.any())
+
+
+def _row(array: np.ndarray, index: int) -> np.ndarray:
+    """Case ``index`` of a run's values as one row; a value every case shares is stored once."""
+    return array if array.shape[0] == 1 else array[index:index + 1]
 
 
 def run_properties(job: PropertyJob) -> tuple[PropertyResult, ...]:
@@ -297,7 +312,13 @@ def run_properties(job: PropertyJob) -> tuple[PropertyResult, ...]:
     if settings_ is None:
         return ()
     evaluator = Evaluator(job)
-    return tuple(run_property(evaluator, name) for name in settings_.checks)
+    shrink = job.run.shrink != SHRINK_NONE
+    results = []
+    for name in settings_.checks:
+        results.append(run_property(evaluator, name, shrink))
+        if job.run.shrink == SHRINK_FIRST and results[-1].failure is not None:
+            shrink = False  # the case a report shows is found: the later failures keep their first example
+    return tuple(results)
 
 
 @dataclass(frozen=True)
