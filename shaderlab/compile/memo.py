@@ -116,6 +116,16 @@ def remember(key: ProgramKey, compiled: Compiled) -> None:
             ASTS.put(file, text)
 
 
+def diagnostics_of(compiler: Compiler, stage: Stage, path: Path, options: Options | None) -> tuple[Diagnostic, ...] | None:
+    """What a remembered compile_for_check of ``path`` on its own found, as check_shaders finds
+    it (grading lints the files its check compiled); None when none is remembered."""
+    if not PROGRAMS.entries:
+        return None
+    key = file_key(compiler, stage, path, options)
+    found = None if key is None else PROGRAMS.get((key,))
+    return None if found is None else tuple(found.diagnostics.get(path, ()))
+
+
 def ast_texts(compiler: Compiler, files: Program, options: Options | None) -> dict[Path, str]:
     """The ``-i`` texts of ``files`` that a remembered compile made (the others are absent)."""
     texts: dict[Path, str] = {}

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from shaderlab.compile import Compiler, check_shaders
+from shaderlab.compile.memo import diagnostics_of
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.lint.codes import ANALYSIS_CODES, ANALYSIS_LIMIT
 from shaderlab.lint.context import FileContext
@@ -30,8 +31,7 @@ def lint_part(
     """(glslang's findings, the rules') for these files and programs. A file in several programs
     is compiled in each; its findings are reported once."""
     options = {path: c.glslang_args() for path, c in (configs or {}).items() if c.glslang_args()}
-    compiled = check_shaders(compiler, [(f.stage, f.path) for f in singles],
-                             [[(f.stage, f.path) for f in program] for program in programs], options)
+    compiled = _check_shaders(compiler, singles, programs, options)
     compiled = {path: list(dict.fromkeys(found)) for path, found in compiled.items()}
     partners = _partners(programs)
     glslang: list[Diagnostic] = []
@@ -58,6 +58,22 @@ def lint_part(
         if too_deep:
             found.append(_too_deep(context, too_deep))
     return glslang, found
+
+
+def _check_shaders(compiler: Compiler, singles: Sequence[ShaderFile], programs: Sequence[Sequence[ShaderFile]],
+                   options: Mapping[Path, Sequence[str]]) -> dict[Path, list[Diagnostic]]:
+    """check_shaders, but a file on its own that check compiled already in this process (with
+    the same bytes and options: grading lints the files it checked) is not compiled again."""
+    linked = {f.path for program in programs for f in program}
+    remembered = {f.path: found for f in singles if f.path not in linked
+                  and (found := diagnostics_of(compiler, f.stage, f.path, options)) is not None}
+    compiled = check_shaders(compiler, [(f.stage, f.path) for f in singles if f.path not in remembered],
+                             [[(f.stage, f.path) for f in program] for program in programs], options)
+    if not remembered:
+        return compiled
+    ordered = {f.path: list(remembered[f.path]) if f.path in remembered else compiled.pop(f.path, [])
+               for f in singles}
+    return {**ordered, **compiled}
 
 
 def _by_path(diagnostics: Sequence[Diagnostic]) -> dict[str, list[Diagnostic]]:

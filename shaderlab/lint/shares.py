@@ -41,7 +41,11 @@ def lint_in_shares(
 
     if compiler.library:
         prepare_symbol_tables(compiler, (f.text.encode() for f in files))
-    results = isolated_each([_forked_share(share, by_path, compiler, rules, configs) for share in parts])
+    computes = [_forked_share(share, by_path, compiler, rules, configs) for share in parts]
+    # Grading lints the files its check compiled: with every compile remembered, glslang has
+    # nothing to run, and the rules need no child of their own (forking a process that holds a
+    # GL context costs more than linting one file).
+    results = [compute() for compute in computes] if _remembered(parts, compiler, configs) else isolated_each(computes)
     retry = [unit for part, result in zip(parts, results)
              if not _linted(result) and len(_units(part)) > 1 for unit in _units(part)]
     retried = iter([result for start in range(0, len(retry), REDO_AT_ONCE)
@@ -61,6 +65,25 @@ def lint_in_shares(
     done = [_from_tuples(result) if _linted(result) else (_given_up(piece, result), [])
             for piece, result in outcomes]
     return [d for glslang, _ in done for d in glslang] + [d for _, found in done for d in found]
+
+
+def _remembered(parts: Sequence[Share], compiler: Compiler, configs: Mapping[Path, Config] | None) -> bool:
+    """Whether every file is a single whose diagnostics, and AST where it compiles, a check in
+    this process remembered (shaderlab.compile.memo)."""
+    from shaderlab.compile import memo
+
+    if not memo.PROGRAMS.entries or any(programs for _, programs in parts):
+        return False
+    options = {path: c.glslang_args() for path, c in (configs or {}).items() if c.glslang_args()}
+    for singles, _ in parts:
+        for file in singles:
+            found = memo.diagnostics_of(compiler, file.stage, file.path, options)
+            if found is None:
+                return False
+            failed = any(d.severity is Severity.ERROR for d in found)
+            if not failed and not memo.ast_texts(compiler, [(file.stage, file.path)], options):
+                return False
+    return True
 
 
 Linted = tuple[list[Diagnostic], list[Diagnostic]]
