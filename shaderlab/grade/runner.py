@@ -40,9 +40,11 @@ GRADING_PROFILE = "shaderlab-ci"  # shaderlab.properties.profiles.CI_PROFILE (no
 
 # What every part's child imports, loaded once into this process, which the children are forked
 # from: with no bytecode cache (PYTHONDONTWRITEBYTECODE) importing them costs ~0.3 s per child
-# otherwise. Modules that do not exist are skipped.
+# otherwise. Modules that do not exist are skipped. Not Hypothesis (~0.17 s of CPU, before the
+# first worker could start): only the one failure a part's feedback shows is shrunk, and the
+# worker that meets one imports it then, once.
 CHILD_PRELOAD = ("shaderlab.grade.runner", "shaderlab.check.run", "shaderlab.lint.api", "shaderlab.report.pictures",
-                 "shaderlab.properties.runner", "hypothesis")
+                 "shaderlab.properties.runner")
 
 
 def preload_children() -> None:
