@@ -1,6 +1,7 @@
 """How close is a small ``shaderlab check`` or ``grade`` to a plain moderngl process doing the same?
 
-Run: ``python benchmarks/bench_start.py [--repeat N] [--students N] [--no-grade] [--no-folder]``.
+Run: ``python benchmarks/bench_start.py [--repeat N] [--students N] [--no-grade] [--no-folder]
+[--against CHECKOUT]``.
 Measures whole processes, in turns within each repeat (so that other work on the machine slows
 all alike), best and median of N:
 
@@ -16,6 +17,8 @@ all alike), best and median of N:
 - ``python -m shaderlab grade shader_specs/assignment.yaml CLASS -j 2 --no-pictures`` on a
   generated class (benchmarks/bench_grade.py's generator), seconds per part against the plain
   one-case process. Goal: at most 1.0.
+
+``--against CHECKOUT`` times another checkout's one-case check and grade in the same turns.
 
 The commands run with this interpreter's folder first on PATH, as an installed ``shaderlab``
 console script (or an activated environment) runs.
@@ -86,7 +89,10 @@ def environment(pycache: Path | None = None, root: Path = ROOT) -> dict[str, str
 
 def timed(command: list[str], env: dict[str, str], ok: tuple[int, ...] = (0,)) -> float:
     started = time.perf_counter()
-    done = subprocess.run(command, env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    # From the checkout the environment names: ``python -m`` puts the working folder first on
+    # sys.path, ahead of PYTHONPATH.
+    done = subprocess.run(command, env=env, cwd=env.get("PYTHONPATH", ROOT), stdout=subprocess.DEVNULL,
+                          stderr=subprocess.PIPE)
     seconds = time.perf_counter() - started
     if done.returncode not in ok:
         raise SystemExit(f"{' '.join(command)} exited {done.returncode}: {done.stderr.decode()[-500:]}")
@@ -121,7 +127,7 @@ def main() -> None:
     parser.add_argument("--no-grade", action="store_true")
     parser.add_argument("--no-folder", action="store_true")
     parser.add_argument("--against", type=Path, default=None, metavar="CHECKOUT",
-                        help="also time another checkout's check of the one-case spec, in the same turns")
+                        help="also time another checkout's check of the one-case spec and its grade, in the same turns")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as temp:
         work = Path(temp)
@@ -153,7 +159,7 @@ def main() -> None:
         if not args.no_folder:
             folder(args.repeat)
         if not args.no_grade:
-            grade(work, args.students, args.repeat, plain)
+            grade(work, args.students, args.repeat, plain, args.against)
 
 
 def gpu_jobs(one: Path, repeat: int) -> None:
@@ -198,18 +204,23 @@ def folder(repeat: int) -> None:
         print(f"  {'':<40} (goal <= {FOLDER_GOAL_SECONDS:.0f} s: {verdict})")
 
 
-def grade(work: Path, students: int, repeat: int, plain: list[str]) -> None:
+def grade(work: Path, students: int, repeat: int, plain: list[str], against: Path | None = None) -> None:
     make_class(work / "class", students)
     parts = students * len(PARTS)
     print(f"grade -j 2 of a generated class: {students} submissions x {len(PARTS)} parts")
     command = [sys.executable, "-m", "shaderlab", "grade", str(RUBRIC), str(work / "class"), "--out",
                str(work / "grades"), "--no-pictures", "-j", "2", "--format", "json"]
-    times = measure({"plain one-case process": (plain, environment(), (0,)),
-                     "grade -j 2": (command, environment(), (0,))}, max(1, repeat // 2))
-    show("plain one-case process", times["plain one-case process"])
-    show("grade -j 2, whole class", times["grade -j 2"])
-    print(f"  {'grade -j 2 per part':<40} best {min(times['grade -j 2']) / parts:6.3f} s")
-    ratio_line("grade per part / plain", times["grade -j 2"], times["plain one-case process"], PART_GOAL, parts)
+    commands = {"plain one-case process": (plain, environment(), (0,)), "grade -j 2": (command, environment(), (0,))}
+    if against is not None:
+        commands[f"grade -j 2 of {against}"] = (command, environment(root=against.resolve()), (0,))
+    times = measure(commands, repeat)
+    for name, seconds in times.items():
+        show(name if name.startswith("plain") else f"{name}, whole class", seconds)
+    for name, seconds in times.items():
+        if not name.startswith("plain"):
+            print(f"  {name + ' per part':<40} best {min(seconds) / parts:6.3f} s   "
+                  f"median {statistics.median(seconds) / parts:6.3f} s")
+            ratio_line(f"{name} per part / plain", seconds, times["plain one-case process"], PART_GOAL, parts)
 
 
 if __name__ == "__main__":
