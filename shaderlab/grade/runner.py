@@ -40,9 +40,11 @@ GRADING_PROFILE = "shaderlab-ci"  # shaderlab.properties.profiles.CI_PROFILE (no
 
 # What every part's child imports, loaded once into this process, which the children are forked
 # from: with no bytecode cache (PYTHONDONTWRITEBYTECODE) importing them costs ~0.3 s per child
-# otherwise. Modules that do not exist are skipped.
+# otherwise. Modules that do not exist are skipped. Not Hypothesis (~0.17 s of CPU, before the
+# first worker could start): only the one failure a part's feedback shows is shrunk, and the
+# worker that meets one imports it then, once.
 CHILD_PRELOAD = ("shaderlab.grade.runner", "shaderlab.check.run", "shaderlab.lint.api", "shaderlab.report.pictures",
-                 "shaderlab.properties.runner", "hypothesis")
+                 "shaderlab.properties.runner")
 
 
 def preload_children() -> None:
@@ -59,6 +61,7 @@ class PartJob:
     files: dict[Stage, str]
     lint: bool  # run the linter (for deductions and for feedback on a failing part)
     config_from: str = ""  # the instructor's folder: its [tool.shaderlab] is the only one that counts
+    shrink_every_failure: bool = False  # as check does; the feedback is the same (only one case is shown)
 
 
 @dataclass(frozen=True)
@@ -80,8 +83,9 @@ def grade_part_job(job: PartJob) -> PartOutcome:
     compiler = find_compiler()
     overrides = {stage: Path(path) for stage, path in job.files.items()}
     # The derandomized profile whatever the environment (CI selects Hypothesis' own otherwise):
-    # the same submission gets the same shrunk case on a laptop, in CI and on Gradescope.
-    options = CheckOptions(isolate=False, profile=GRADING_PROFILE)
+    # the same submission gets the same shrunk case on a laptop, in CI and on Gradescope. Only
+    # the failure the feedback shows is shrunk (feedback.spec_lines shows one case).
+    options = CheckOptions(isolate=False, profile=GRADING_PROFILE, shrink_shown=not job.shrink_every_failure)
     checks: list[SpecResult | str] = []
     for spec in job.specs:
         try:
@@ -153,6 +157,9 @@ class GradeOptions:
     # Warm workers the parts run on (shaderlab.check.workers); None: a child per part
     # (grade_class makes a pool of ``jobs`` workers itself).
     workers: Workers | None = field(default=None, compare=False)
+    # Shrink every failing property, not only the one the feedback shows: the same scores and
+    # feedback, several times slower (tests compare the two).
+    shrink_every_failure: bool = False
 
 
 def grade_submission(rubric: Rubric, submission: Submission, options: GradeOptions = GradeOptions()) -> SubmissionResult:
@@ -169,7 +176,8 @@ def _grade_part(rubric: Rubric, part: Part, submission: Submission, paths: feedb
     if located.problem is not None:
         return replace(_failed(part, located.reason, located.problem), file_problem=located.problem)
     job = PartJob(tuple(str(s) for s in part.specs), {s: str(p) for s, p in located.files.items()},
-                  lint=True, config_from=str(rubric.path.parent))
+                  lint=True, config_from=str(rubric.path.parent),
+                  shrink_every_failure=options.shrink_every_failure)
     outcome = _run(job, part, rubric, options)
     if isinstance(outcome, str):
         reason, _, message = outcome.partition(": ")
