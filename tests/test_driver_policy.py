@@ -12,7 +12,7 @@ import pytest
 from shaderlab.commands.lint import exit_code
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.lint.api import lint_paths
-from shaderlab.lint.limits import driver_limit, glslang_limit
+from shaderlab.lint.limits import driver_limit, glslang_gap, glslang_limit
 
 CASES = Path(__file__).parent / "rule_cases"
 
@@ -48,6 +48,32 @@ E, W = Severity.ERROR, Severity.WARNING
 ])
 def test_glslang_limits(found: list[Diagnostic], limit: bool) -> None:
     assert (glslang_limit(found) is not None) is limit
+
+
+UBO_130 = "#version 130\n#extension GL_ARB_uniform_buffer_object : require\n"
+
+
+@pytest.mark.parametrize(("found", "source", "gap"), [
+    # glslang knows the extension (no warning) but lacks what it adds at this version.
+    (glslang((E, "'' : syntax error, unexpected IDENTIFIER")), UBO_130, True),
+    (glslang((E, "'gl_InstanceIDARB' : undeclared identifier")),
+     "#version 130\n#extension GL_ARB_draw_instanced : enable\n", True),
+    # No extension turned on: a syntax error is the code's.
+    (glslang((E, "'' : syntax error, unexpected IDENTIFIER")), "#version 130\n", False),
+    (glslang((E, "'' : syntax error, unexpected IDENTIFIER")),
+     "#version 130\n#extension GL_ARB_uniform_buffer_object : disable\n", False),
+    # glslang said the extension is missing: that is glslang_limit's case, not a silent gap.
+    (glslang((W, "'#extension' : extension not supported: GL_NV_gpu_shader5"),
+             (E, "'' : syntax error, unexpected IDENTIFIER")), "#extension GL_NV_gpu_shader5 : enable\n", False),
+    # The first error is of no kind a missing extension causes.
+    (glslang((E, "'[' : array index out of range '3'")), UBO_130, False),
+    # A built-in glslang declares from a later version than the specification does.
+    (glslang((E, "'inverse': no matching overloaded function found")), "#version 140\n", True),
+    (glslang((E, "'determinant': no matching overloaded function found")), "#version 140\n", False),
+    (glslang(), UBO_130, False),
+])
+def test_glslang_gaps(found: list[Diagnostic], source: str, gap: bool) -> None:
+    assert (glslang_gap(found, source) is not None) is gap
 
 
 @pytest.mark.parametrize(("found", "limit"), [
@@ -110,3 +136,25 @@ def test_a_trusted_driver_rejection_is_an_error_and_a_limit_a_warning(tmp_path: 
     assert found["t.frag"].severity is Severity.ERROR
     assert found["l.frag"].severity is Severity.WARNING
     assert found["l.frag"].message.endswith("(the driver's own limit, not a verdict on the GLSL)")
+
+
+UBO_130_BLOCK = UBO_130 + "layout(std140) uniform Params { float k; };\nout vec4 color;\n"
+
+
+@pytest.mark.parametrize(("source", "plain", "driven"), [
+    # glslang lacks GL_ARB_uniform_buffer_object's layout in 1.30 without saying so; the driver
+    # accepts the file: its acceptance wins.
+    (UBO_130_BLOCK + "void main() { color = vec4(k); }\n", 1, 0),
+    # The same gap, but the driver rejects the file too: glslang's error stands.
+    (UBO_130_BLOCK + "void main() { color = vec4(k) + ; }\n", 1, 1),
+    # inverse() is GLSL 1.40; glslang declares it from 1.50.
+    ("#version 140\nuniform mat3 m;\nout vec4 color;\nvoid main() { color = vec4(inverse(m)[0], 1.0); }\n", 1, 0),
+    # determinant() is GLSL 1.50: glslang is right, and Mesa's acceptance does not overrule it.
+    ("#version 140\nuniform mat3 m;\nout vec4 color;\nvoid main() { color = vec4(determinant(m)); }\n", 1, 1),
+])
+def test_a_gap_of_glslang_yields_only_to_the_drivers_acceptance(source: str, plain: int, driven: int,
+                                                                 tmp_path: Path) -> None:
+    shader = tmp_path / "a.frag"
+    shader.write_text(source)
+    assert exit_code(lint_paths([str(shader)]), strict=False) == plain
+    assert exit_code(lint_paths([str(shader)], driver=True), strict=False) == driven

@@ -14,6 +14,13 @@ A compiler's rejection is a limit when
   would declare, a syntax error on a type or keyword it would add. Errors come in source order,
   so the first one is the cause; what follows it may be cascades of it. A first error of another
   kind (a literal out of range, a misplaced qualifier) is a verdict on the code.
+
+glslang also has gaps it says nothing of (``glslang_gap``): a file that turns on an extension
+glslang knows by name (no warning) while glslang lacks what the extension adds at this version
+(``#extension GL_ARB_uniform_buffer_object : require`` in GLSL 1.30, whose first error is then a
+syntax error at ``layout``), and built-in functions glslang declares from a later version than
+the specification (``GLSLANG_FUNCTION_GAPS``). Such a rejection is no limit glslang admits, so
+only the driver's acceptance of the whole file overrules it.
 """
 from __future__ import annotations
 
@@ -40,6 +47,12 @@ GLSLANG = Patterns(
     cascades=_compiled(r"undeclared identifier", r"no matching overloaded function found",
                        r"syntax error", r"not supported for this version or the enabled extensions"),
 )
+# Built-in functions glslang 13.1.1 declares only from a later version than the specification's:
+# inverse() is GLSL 1.40 (1.40 section 8.5), glslang declares it from 1.50.
+GLSLANG_FUNCTION_GAPS = _compiled(r"^'inverse' ?: no matching overloaded function found")
+# An #extension that turns an extension on (all cannot be required or enabled).
+_EXTENSION_ON = re.compile(r"^[ \t]*#[ \t]*extension[ \t]+(?!all\b)\w+[ \t]*:[ \t]*(?:require|enable)\b",
+                           re.MULTILINE)
 # Mesa's GLSL compiler (the llvmpipe driver here).
 MESA = Patterns(
     errors=_compiled(r"extension `[^']+' unsupported in ", r"is not supported\. Supported versions are",
@@ -67,6 +80,22 @@ def glslang_limit(diagnostics: Sequence[Diagnostic]) -> str | None:
     return limit_reason(errors, warnings, GLSLANG)
 
 
+def glslang_gap(diagnostics: Sequence[Diagnostic], source: str) -> str | None:
+    """Why glslang's rejection of ``source`` may be a gap of glslang's that it does not admit
+    (None: no such sign): its first error is a missing built-in function of GLSLANG_FUNCTION_GAPS,
+    or the file turns on an extension glslang did not warn about and the first error is of a kind
+    a missing extension causes."""
+    errors = [d.message for d in diagnostics if d.severity is Severity.ERROR]
+    if not errors:
+        return None
+    if any(p.search(errors[0]) for p in GLSLANG_FUNCTION_GAPS):
+        return errors[0]
+    warned = any(p.search(d.message) for d in diagnostics for p in GLSLANG.warnings)
+    if warned or not _EXTENSION_ON.search(source) or not any(p.search(errors[0]) for p in GLSLANG.cascades):
+        return None
+    return errors[0]
+
+
 DriverMessage = tuple[str, "int | None", "int | None", str, str]
 
 
@@ -81,14 +110,18 @@ def driver_rejects(messages: Sequence[DriverMessage]) -> bool:
     return any(m[3] == "error" for m in messages)
 
 
-def yield_glslang_limits(diagnostics: list[Diagnostic],
-                         messages: Sequence[DriverMessage] | None) -> list[Diagnostic]:
+def yield_glslang_limits(diagnostics: list[Diagnostic], messages: Sequence[DriverMessage] | None,
+                         source: str = "") -> list[Diagnostic]:
     """One file's glslang findings under the --driver policy: where glslang rejects it for its
     own limit and the driver answered (accepting, or rejecting for its own reason, which SL801
-    reports), glslang's errors become warnings. Without the driver's answer they stay."""
+    reports), glslang's errors become warnings; so they do for a gap of glslang's (glslang_gap
+    on ``source``, the file's text) when the driver accepts the file. Without the driver's
+    answer they stay."""
     if messages is None or any(m[3] == "crash" for m in messages):
         return diagnostics
     reason = glslang_limit(diagnostics)
+    if reason is None and not driver_rejects(messages):
+        reason = glslang_gap(diagnostics, source)
     if reason is None:
         return diagnostics
     return [d._replace(severity=Severity.WARNING, message=d.message + " (glslang's own limit: "

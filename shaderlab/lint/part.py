@@ -45,7 +45,7 @@ def lint_part(
                      singles, programs)
     if extras.driver is not None:  # --driver: a rejection for glslang's own limit decides nothing
         glslang = [d for path, found in _by_path(glslang).items()
-                   for d in yield_glslang_limits(found, extras.driver.get(path))]
+                   for d in yield_glslang_limits(found, extras.driver.get(path), _text(by_path, path))]
     found: list[Diagnostic] = []
     for context in _contexts(singles, programs, compiled, extras):
         too_deep: list[str] = []
@@ -58,6 +58,11 @@ def lint_part(
         if too_deep:
             found.append(_too_deep(context, too_deep))
     return glslang, found
+
+
+def _text(by_path: Mapping[Path, ShaderFile], path: str) -> str:
+    file = by_path.get(Path(path))
+    return file.text if file is not None else ""
 
 
 def _by_path(diagnostics: Sequence[Diagnostic]) -> dict[str, list[Diagnostic]]:
