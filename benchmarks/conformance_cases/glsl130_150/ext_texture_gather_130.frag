@@ -1,0 +1,6 @@
+// GLSL 1.30 3.3 #extension require with GL_ARB_texture_gather: textureGather: valid.
+#version 130
+#extension GL_ARB_texture_gather : require
+uniform sampler2D s;
+out vec4 color;
+void main() { color = textureGather(s, vec2(0.5)); }
