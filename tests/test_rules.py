@@ -54,7 +54,7 @@ def annotations(files: list[Path]) -> set[tuple[str, int | None, str, str]]:
 
 
 def shaders_in(folder: Path, prefix: str = "") -> list[Path]:
-    return sorted(p for p in folder.iterdir() if p.suffix in (".vert", ".frag") and p.name.startswith(prefix))
+    return sorted(p for p in folder.iterdir() if p.suffix in (".vert", ".geom", ".frag") and p.name.startswith(prefix))
 
 
 def lint_findings(files: list[Path], driver: bool = False) -> set[Finding]:
@@ -98,7 +98,7 @@ def test_every_rule_has_a_unique_code_documentation_and_cases() -> None:
 
 def _write_example(folder: Path, rule: AstRule, text: str) -> Path:
     folder.mkdir(parents=True)
-    path = folder / ("shader." + ("vert" if rule.example_stage.value == "vertex" else "frag"))
+    path = folder / ("shader." + {"vertex": "vert", "geometry": "geom"}.get(rule.example_stage.value, "frag"))
     path.write_text(text)
     partner = getattr(rule, "partner", None)
     if partner:

@@ -7,6 +7,7 @@ SL101-SL105    cross-stage and interface (SL101/SL102: shaderlab.lint.interface)
 SL201-SL204    portability
 SL301-SL305    dead interface
 SL306          completeness (a stage file without main)
+SL611-SL612    interface array sizes GLSL 1.50 fixes at compile time
 SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
 SL801-SL803    the GL driver as a second compiler (``lint --driver``)
 SL900          unused suppression (shaderlab.lint.noqa)
@@ -21,6 +22,7 @@ from shaderlab.lint.rules import (
     cross_stage,
     dead_interface,
     driver,
+    interface_arrays,
     lighting,
     portability,
 )
@@ -40,7 +42,7 @@ def _registry(rules: Iterable[Rule]) -> dict[str, Rule]:
 # In the order the families were always run in (the findings' order within a line follows it).
 RULES: dict[str, Rule] = _registry([
     *INTERFACE_RULES, *dead_interface.RULES, *cross_stage.RULES, *driver.RULES, *lighting.RULES,
-    *portability.RULES, *completeness.RULES,
+    *portability.RULES, *completeness.RULES, *interface_arrays.RULES,
 ])
 
 __all__ = ["RULES", "Rule"]
