@@ -1,3 +1,0 @@
-// GLSL 1.40 1.2 "Changes": ftransform() is removed (only with ARB_compatibility): invalid.
-#version 140
-void main() { gl_Position = ftransform(); }
