@@ -87,6 +87,8 @@ def test_glslang_gaps(found: list[Diagnostic], source: str, gap: bool) -> None:
     (mesa(("warning", "extension `GL_3DL_array_objects' unsupported in fragment shader"),
           ("error", "literal value `5000000000' out of range"),
           ("error", "`x' undeclared")), False),
+    # The shader's own #error on a macro Mesa does not define (an extension it lacks).
+    (mesa(("error", "#error GL_ARB_bindless_texture is not defined")), True),
     (mesa(("error", "initializer of const variable `x' must be a constant expression")), False),
     (mesa(("warning", "`v2' used uninitialized")), False),
 ])

@@ -55,8 +55,11 @@ _EXTENSION_ON = re.compile(r"^[ \t]*#[ \t]*extension[ \t]+(?!all\b)\w+[ \t]*:[ \
                            re.MULTILINE)
 # Mesa's GLSL compiler (the llvmpipe driver here).
 MESA = Patterns(
+    # An #error of the shader's own that fires in Mesa but not in glslang took its branch on a
+    # macro the two define differently: an extension's (#ifndef GL_ARB_bindless_texture), a
+    # version's or a profile's, which is the driver's implementation, not the code.
     errors=_compiled(r"extension `[^']+' unsupported in ", r"is not supported\. Supported versions are",
-                     r"profile is not supported", r"unrecognized layout identifier"),
+                     r"profile is not supported", r"unrecognized layout identifier", r"^#error\b"),
     warnings=_compiled(r"extension `[^']+' unsupported in "),
     cascades=_compiled(r"undeclared", r"no function with name", r"no matching function",
                        r"syntax error"),
