@@ -57,7 +57,7 @@ def compile_with_driver(sources: Sequence[ShaderSource]) -> list[DriverMessage]:
             handles.append(handle)
             all_compiled &= ok
             found = parse_driver_log(log, source.path)
-            if not ok and not any(m[3] == "error" for m in found):  # a failure is never a pass
+            if not ok and not any(m[3] == "error" for m in found):  # a rejection is never lost
                 found.append((source.path, None, None, "error",
                               log.strip() or "the driver rejected the shader and gave no message"))
             messages.extend(found)
