@@ -8,6 +8,7 @@ SL201-SL204    portability
 SL301-SL305    dead interface
 SL306          completeness (a stage file without main)
 SL611-SL612    interface array sizes GLSL 1.50 fixes at compile time
+SL613          deprecated storage on an interface block member
 SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
 SL801-SL803    the GL driver as a second compiler (``lint --driver``)
 SL900          unused suppression (shaderlab.lint.noqa)
@@ -18,6 +19,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from shaderlab.lint.rules import (
+    block_members,
     completeness,
     cross_stage,
     dead_interface,
@@ -43,6 +45,7 @@ def _registry(rules: Iterable[Rule]) -> dict[str, Rule]:
 RULES: dict[str, Rule] = _registry([
     *INTERFACE_RULES, *dead_interface.RULES, *cross_stage.RULES, *driver.RULES, *lighting.RULES,
     *portability.RULES, *completeness.RULES, *interface_arrays.RULES,
+    *block_members.RULES,
 ])
 
 __all__ = ["RULES", "Rule"]
