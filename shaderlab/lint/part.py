@@ -45,7 +45,7 @@ def lint_part(
                      singles, programs)
     if extras.driver is not None:  # --driver: a rejection for glslang's own limit decides nothing
         glslang = [d for path, found in _by_path(glslang).items()
-                   for d in yield_glslang_limits(found, extras.driver.get(path))]
+                   for d in yield_glslang_limits(found, extras.driver.get(path), _text(by_path, path))]
     found: list[Diagnostic] = []
     for context in _contexts(singles, programs, compiled, extras):
         too_deep: list[str] = []
@@ -74,6 +74,11 @@ def _check_shaders(compiler: Compiler, singles: Sequence[ShaderFile], programs: 
     ordered = {f.path: list(remembered[f.path]) if f.path in remembered else compiled.pop(f.path, [])
                for f in singles}
     return {**ordered, **compiled}
+
+
+def _text(by_path: Mapping[Path, ShaderFile], path: str) -> str:
+    file = by_path.get(Path(path))
+    return file.text if file is not None else ""
 
 
 def _by_path(diagnostics: Sequence[Diagnostic]) -> dict[str, list[Diagnostic]]:
