@@ -1,0 +1,7 @@
+// GLSL 1.10 §3.3 Preprocessor: enable gives an error on the #extension if all is specified.
+// Expected: fail.
+#version 110
+#extension all : enable
+void main() {
+    gl_FragColor = vec4(1.0);
+}
