@@ -1,9 +1,11 @@
 """Does lint's exit status say what a conformance suite expects: pass or fail, per shader?
 
-Run: ``python benchmarks/bench_conformance.py MANIFEST [--show]``.
+Run: ``python benchmarks/bench_conformance.py MANIFEST [MANIFEST ...] [--show] [--by-class]``.
 
 MANIFEST is a TSV with columns file (relative to the manifest's folder), stage and expected
-(``pass`` or ``fail``), e.g. glslang's own compile tests. Each file is linted alone, copied into
+(``pass`` or ``fail``), and optionally class (the chapter or kind of the test), e.g. glslang's
+own compile tests. Several manifests are run one after the other, each with its own table, and
+then all of them together. Each file is linted alone, copied into
 a folder of its own (so that no same-stem partner is linked with it) and given its stage, the
 way ``shaderlab lint --stage STAGE FILE`` would, once plain and once with ``--driver``; the run's
 exit status (0 = pass, anything else = fail) is compared with ``expected``. For reference the
@@ -12,7 +14,8 @@ non-zero exit) and this machine's GL driver (fail on an error in its compile log
 and by the policies lint does not follow, read from the same --driver findings: glslang decides
 and the driver only warns; failing whenever either compiler rejects, for any reason; and a
 limit yields to the other compiler's acceptance but two limits fail.
-Printed: agreement with the expectation per verdict source, and the confusion counts.
+Printed: agreement with the expectation per verdict source, and the confusion counts; with
+``--by-class``, the agreement of each source per class of the manifest's class column.
 """
 from __future__ import annotations
 
@@ -46,12 +49,14 @@ class Test(NamedTuple):
     path: Path
     stage: Stage
     expected: str  # "pass" or "fail"
+    kind: str = ""  # the manifest's class column, if it has one
 
 
 def read_manifest(manifest: Path) -> list[Test]:
     with manifest.open(newline="", encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle, delimiter="\t"))
-    return [Test(manifest.parent / r["file"], parse_stage_name(r["stage"]), r["expected"]) for r in rows]
+    return [Test(manifest.parent / r["file"], parse_stage_name(r["stage"]), r["expected"], r.get("class") or "")
+            for r in rows]
 
 
 def glslang_verdicts(tests: list[Test]) -> list[str]:
@@ -126,22 +131,62 @@ def report(tests: list[Test], verdicts: dict[str, list[str]], show: bool) -> lis
     return lines
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("manifest", type=Path, help="TSV: file, stage, expected (pass/fail)")
-    parser.add_argument("--show", action="store_true", help="list every file some source gets wrong")
-    args = parser.parse_args(argv)
-    if not args.manifest.is_file():
-        print(f"bench_conformance: {args.manifest}: no such file", file=sys.stderr)
-        return 2
-    tests = read_manifest(args.manifest)
+def by_class(tests: list[Test], verdicts: dict[str, list[str]]) -> list[str]:
+    """Per class of the manifest: how many tests, and how many each compiler alone, lint and
+    lint --driver (its policy) get right."""
+    kinds = list(dict.fromkeys(t.kind for t in tests))
+    shown = dict(zip(("glslang alone", "driver alone", "lint", "lint --driver"), SOURCES[:4]))
+    lines = ["| class | tests | " + " | ".join(shown) + " |", "| --- | --- |" + " --- |" * len(shown)]
+    for kind in kinds:
+        members = [i for i, t in enumerate(tests) if t.kind == kind]
+        cells = [str(sum(verdicts[source][i] == tests[i].expected for i in members)) for source in shown.values()]
+        lines.append(f"| {kind or '(none)'} | {len(members)} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def judge(tests: list[Test]) -> dict[str, list[str]]:
     plain = [row[0] for row in lint_verdicts(tests, driver=False)]
     driven = list(zip(*lint_verdicts(tests, driver=True)))
-    verdicts = dict(zip(SOURCES, (glslang_verdicts(tests), driver_verdicts(tests), plain,
-                                  *(list(column) for column in driven))))
-    print(f"{len(tests)} tests: {sum(t.expected == 'fail' for t in tests)} expected to fail, "
-          f"{sum(t.expected == 'pass' for t in tests)} to pass")
-    print("\n".join(report(tests, verdicts, args.show)))
+    return dict(zip(SOURCES, (glslang_verdicts(tests), driver_verdicts(tests), plain,
+                              *(list(column) for column in driven))))
+
+
+def summary(tests: list[Test]) -> str:
+    return (f"{len(tests)} tests: {sum(t.expected == 'fail' for t in tests)} expected to fail, "
+            f"{sum(t.expected == 'pass' for t in tests)} to pass")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("manifests", type=Path, nargs="+", metavar="MANIFEST",
+                        help="TSV: file, stage, expected (pass/fail), optionally class")
+    parser.add_argument("--show", action="store_true", help="list every file some source gets wrong")
+    parser.add_argument("--by-class", action="store_true",
+                        help="each source's agreement per class of the manifest's class column")
+    args = parser.parse_args(argv)
+    missing = [m for m in args.manifests if not m.is_file()]
+    if missing:
+        print(f"bench_conformance: {missing[0]}: no such file", file=sys.stderr)
+        return 2
+    everything: list[Test] = []
+    merged: dict[str, list[str]] = {source: [] for source in SOURCES}
+    for manifest in args.manifests:
+        tests = read_manifest(manifest)
+        verdicts = judge(tests)
+        if len(args.manifests) > 1:
+            print(f"\n## {manifest}\n")
+        print(summary(tests))
+        print("\n".join(report(tests, verdicts, args.show)))
+        if args.by_class:
+            print("")
+            print("\n".join(by_class(tests, verdicts)))
+        everything.extend(tests)
+        for source, found in verdicts.items():
+            merged[source].extend(found)
+    if len(args.manifests) > 1:
+        print("\n## all manifests\n")
+        print(summary(everything))
+        print("\n".join(report(everything, merged, show=False)))
     return 0
 
 
