@@ -339,6 +339,11 @@ VERSIONLESS = {
     "webgl.frag": "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n",
     "qualified.frag": "varying lowp vec4 c;\nvoid main() { gl_FragColor = c; }\n",
     "es_only.frag": "void main() { int i = 1; float f = i; gl_FragColor = vec4(f); }\n",
+    # written for both: a desktop compiler skips the guarded precision statement (GL_ES is not
+    # defined in GLSL 1.10), and gl_Color is a desktop built-in ES 1.00 lacks
+    "guarded.frag": "#ifdef GL_ES\nprecision mediump float;\n#endif\nvoid main() { gl_FragColor = gl_Color; }\n",
+    # an unconditional macro that stands for a precision qualifier speaks ES
+    "macro.frag": "#define P mediump\nvarying P vec4 c;\nvoid main() { gl_FragColor = c; }\n",
 }
 
 
@@ -352,5 +357,6 @@ def test_a_file_without_version_is_glsl_110_unless_it_speaks_es(
     messages = {path.name: [d.message for d in found[path]] for path in found}
     # glslangValidator alone would reject desktop.frag's float for its missing default precision
     assert messages["desktop.frag"] == messages["webgl.frag"] == messages["qualified.frag"] == []
+    assert messages["guarded.frag"] == messages["macro.frag"] == []
     # GLSL 1.10 converts no int to float either
     assert messages["es_only.frag"] and "cannot convert" in messages["es_only.frag"][0]

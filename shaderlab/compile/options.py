@@ -32,18 +32,33 @@ def source_has_include(source: bytes) -> bool:
 # says such a shader is version 1.10; glslangValidator assumes OpenGL ES 1.00 unless given -d,
 # and then rejects a valid 1.10 fragment shader's first ``float`` for its missing default
 # precision. A file that speaks ES (a precision qualifier or statement, or GL_ES: WebGL 1 shaders
-# have no #version) keeps ES 1.00, where a precision statement is valid and 1.10 has none.
+# have no #version) keeps ES 1.00, where a precision statement is valid and 1.10 has none. What
+# a desktop compiler skips does not count: ``#ifdef GL_ES`` / ``precision mediump float;`` /
+# ``#endif`` is a file written for both languages, and desktop GLSL 1.10 leaves GL_ES undefined.
 DESKTOP_DEFAULT_VERSION = 110
 ES_DEFAULT_VERSION = 100
 _VERSION_DIRECTIVE = re.compile(rb"^[ \t]*#[ \t]*version\b", re.MULTILINE)
 _SPEAKS_ES = re.compile(rb"\b(?:lowp|mediump|highp|GL_ES)\b")
+_SPEAKS_ES_TEXT = re.compile(_SPEAKS_ES.pattern.decode())
+
+
+def speaks_es(source: bytes) -> bool:
+    """Whether ``source`` names ES precision or GL_ES in what a desktop GLSL 1.10 compiler reads
+    of it: the branches its preprocessor takes, and the macros they define (``#define P mediump``)."""
+    if _SPEAKS_ES.search(source) is None:
+        return False
+    # imported here: most files say no ES word, and lint's start-up needs no preprocessor
+    from shaderlab.glsl.preprocess import active_text
+
+    read = active_text(source.decode("utf-8", "replace"))
+    return any(_SPEAKS_ES_TEXT.search(text) for text in (read.text, *read.macros.values()))
 
 
 def default_version(*sources: bytes) -> int:
     """The version glslang is told to assume for a file without #version among ``sources``, the
     files of one program (or one file): a program is one language, so ES if any of them speaks
     it (a WebGL vertex shader often has no precision statement; its fragment shader must)."""
-    return ES_DEFAULT_VERSION if any(_SPEAKS_ES.search(source) for source in sources) else DESKTOP_DEFAULT_VERSION
+    return ES_DEFAULT_VERSION if any(speaks_es(source) for source in sources) else DESKTOP_DEFAULT_VERSION
 
 
 def reads_default(source: bytes) -> bool:
