@@ -45,6 +45,9 @@ E, W = Severity.ERROR, Severity.WARNING
              (E, "'texture2DArray' : no matching overloaded function found")), False),
     (glslang((E, "'x' : undeclared identifier")), False),
     (glslang(), False),
+    # glslang's gating of GLSL 1.10 features: the vertex shader's Lod lookups, embedded structs.
+    (glslang((E, "'texture2DLod' : required extension not requested: GL_ARB_shader_texture_lod")), True),
+    (glslang((E, "'' : cannot nest a structure definition inside a structure or block")), True),
 ])
 def test_glslang_limits(found: list[Diagnostic], limit: bool) -> None:
     assert (glslang_limit(found) is not None) is limit
@@ -71,8 +74,10 @@ def test_driver_limits(found: list[tuple[str, int | None, int | None, str, str]]
 @pytest.mark.parametrize(("case", "plain", "driven"), [
     # glslang accepts, the driver rejects for a reason of the code: the driver's verdict fails it.
     ("SL801/bad_const_builtin_110.frag", 0, 1),
-    # The same without #version: the version the host prepends is unknown, so a warning.
-    ("SL801/bad_no_version.vert", 0, 0),
+    # The same without #version: GLSL 1.10 for both compilers, the same verdict.
+    ("SL801/bad_no_version.vert", 0, 1),
+    # Without #version and speaking ES: glslang reads ES 1.00, the driver 1.10, so a warning.
+    ("SL801/bad_no_version_es.vert", 0, 0),
     # The driver rejects for its own limits (an extension, a profile): glslang's acceptance wins.
     ("SL801/bad_driver_lacks_extension.frag", 0, 0),
     ("SL801/bad_compatibility.frag", 0, 0),

@@ -21,7 +21,11 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from shaderlab.compile.options import needs_options
+from shaderlab.compile.options import (
+    DESKTOP_DEFAULT_VERSION,
+    default_version,
+    needs_options,
+)
 from shaderlab.compile.project import gl_source
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.stages import Stage
@@ -109,8 +113,10 @@ class DriverRejects(_DriverRule):
                "implementation limit of the driver (an extension it lacks, a version or profile "
                "it does not support, a layout qualifier it does not implement): then it is a "
                "portability warning (shaderlab.lint.limits, docs/rules-policy.md). A file without "
-               "#version gets a warning too: engines prepend #version (and defines) when they "
-               "load such a file, so GLSL 1.10, the version the driver reads, is a guess")
+               "#version is GLSL 1.10, for the driver and for glslang, and is judged like any "
+               "other; one that speaks ES (precision qualifiers, GL_ES) glslang reads as GLSL ES "
+               "1.00: the engines that ship such files prepend their own #version (and defines), "
+               "so the driver's GLSL 1.10 reading gets a warning")
     precision = ("on glslang's 178 compile tests (docs/rules-policy.md) the driver rejects 20 "
                  "files glslang accepts: 17 for its own limits (warnings), 3 trusted (errors), "
                  "of which the suite expects 1 to fail; cppRelaxSkipTokensErrors.vert (Mesa's "
@@ -125,11 +131,12 @@ class DriverRejects(_DriverRule):
         if context.driver is None or (_glslang_errors(context) and glslang_limit(context.glslang) is None):
             return []
         limit = driver_limit(context.driver)
-        versioned = version_directive(context.file.text) is not None
-        severity = Severity.ERROR if limit is None and versioned else Severity.WARNING
+        alike = read_alike(context)
+        severity = Severity.ERROR if limit is None and alike else Severity.WARNING
         why = (" (the driver's own limit, not a verdict on the GLSL)" if limit is not None else
-               "" if versioned else " (the file has no #version: the driver read it as GLSL 1.10, "
-               "and a host that prepends #version reads it otherwise)")
+               "" if alike else " (the file has no #version and speaks ES: glslang read it as "
+               "GLSL ES 1.00, the driver as GLSL 1.10, and a host that prepends #version reads it "
+               "otherwise)")
         found = []
         for _, line, column, _, message in _errors(context.driver):
             if not line:  # a link message, or Mesa's 0:0 for a whole-shader check
@@ -137,6 +144,17 @@ class DriverRejects(_DriverRule):
             found.append(Diagnostic(str(context.file.path), line, column, self.code, severity,
                                     f"the GL driver rejects what glslang accepted: {message}{why}"))
         return found
+
+
+def read_alike(context: FileContext) -> bool:
+    """Whether glslang and the driver read the file as the same GLSL: it has #version, or glslang
+    too read it as desktop GLSL 1.10, the version the specification gives a file without one.
+    A file without #version that speaks ES (precision qualifiers, GL_ES), or shares a program
+    with one that does, glslang reads as GLSL ES 1.00 (shaderlab.compile.options)."""
+    if version_directive(context.file.text) is not None:
+        return True
+    texts = [context.file.text, *(f.text for program in context.programs for f in program.values())]
+    return default_version(*(text.encode("utf-8", "replace") for text in texts)) == DESKTOP_DEFAULT_VERSION
 
 
 def _quoted_declaration(context: FileContext, message: str) -> tuple[int | None, int | None]:
