@@ -49,6 +49,15 @@ MESA = Patterns(
                        r"syntax error"),
 )
 
+# glslang's gating of GLSL 1.10 and 1.20 features the specification gives without an extension
+# or version condition: it asks for GL_ARB_shader_texture_lod before a vertex shader's
+# texture2DLod (GLSL 1.10 section 8.7: the Lod built-ins are the vertex shader's own), and it
+# lacks the embedded struct definitions of GLSL 1.10 (section 4.1.8; GLSL 1.20 removed them).
+# The driver knows which version has which, so its verdict decides (both measured in
+# benchmarks/conformance.md).
+GLSLANG = GLSLANG._replace(errors=GLSLANG.errors + _compiled(
+    r"required extension not requested: ", r"cannot nest a structure definition inside a structure"))
+
 
 def limit_reason(errors: Sequence[str], warnings: Iterable[str], patterns: Patterns) -> str | None:
     """The message that makes this rejection the compiler's own limit, or None (trusted)."""
