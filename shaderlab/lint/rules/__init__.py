@@ -8,6 +8,7 @@ SL201-SL204    portability
 SL301-SL305    dead interface
 SL306          completeness (a stage file without main)
 SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
+SL511          fragment outputs (GLSL errors glslang 13.1.1 misses)
 SL801-SL803    the GL driver as a second compiler (``lint --driver``)
 SL900          unused suppression (shaderlab.lint.noqa)
 =============  ==========================================================
@@ -21,6 +22,7 @@ from shaderlab.lint.rules import (
     cross_stage,
     dead_interface,
     driver,
+    fragment_outputs,
     lighting,
     portability,
 )
@@ -41,6 +43,7 @@ def _registry(rules: Iterable[Rule]) -> dict[str, Rule]:
 RULES: dict[str, Rule] = _registry([
     *INTERFACE_RULES, *dead_interface.RULES, *cross_stage.RULES, *driver.RULES, *lighting.RULES,
     *portability.RULES, *completeness.RULES,
+    *fragment_outputs.RULES,
 ])
 
 __all__ = ["RULES", "Rule"]
