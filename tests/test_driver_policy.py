@@ -47,6 +47,9 @@ E, W = Severity.ERROR, Severity.WARNING
     (glslang(), False),
     # glslang's gating of GLSL 1.10 features: the vertex shader's Lod lookups, embedded structs.
     (glslang((E, "'texture2DLod' : required extension not requested: GL_ARB_shader_texture_lod")), True),
+    (glslang((E, "'textureCubeLod': required extension not requested: GL_ARB_shader_texture_lod")), True),
+    # Any other feature glslang says needs an extension the file did not ask for: the code's fault.
+    (glslang((E, "'attribute' : required extension not requested: GL_EXT_control_flow_attributes")), False),
     (glslang((E, "'' : cannot nest a structure definition inside a structure or block")), True),
 ])
 def test_glslang_limits(found: list[Diagnostic], limit: bool) -> None:

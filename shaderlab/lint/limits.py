@@ -51,12 +51,14 @@ MESA = Patterns(
 
 # glslang's gating of GLSL 1.10 and 1.20 features the specification gives without an extension
 # or version condition: it asks for GL_ARB_shader_texture_lod before a vertex shader's
-# texture2DLod (GLSL 1.10 section 8.7: the Lod built-ins are the vertex shader's own), and it
-# lacks the embedded struct definitions of GLSL 1.10 (section 4.1.8; GLSL 1.20 removed them).
-# The driver knows which version has which, so its verdict decides (both measured in
-# benchmarks/conformance.md).
+# texture2DLod (GLSL 1.10 section 8.7: the Lod built-ins are the vertex shader's own; the
+# extension brings them to the fragment shader, where Mesa asks for it too), and it lacks the
+# embedded struct definitions of GLSL 1.10 (section 4.1.8; GLSL 1.20 removed them, and Mesa
+# rejects them there). Only these: glslang's "required extension not requested" for another
+# feature is the code's fault (460.frag's [[unroll]] without GL_EXT_control_flow_attributes).
 GLSLANG = GLSLANG._replace(errors=GLSLANG.errors + _compiled(
-    r"required extension not requested: ", r"cannot nest a structure definition inside a structure"))
+    r"'\w+Lod' ?: required extension not requested: GL_ARB_shader_texture_lod",
+    r"cannot nest a structure definition inside a structure"))
 
 
 def limit_reason(errors: Sequence[str], warnings: Iterable[str], patterns: Patterns) -> str | None:
