@@ -441,6 +441,15 @@ def test_compile_with_driver_reports_warnings_errors_and_link_messages(gl_contex
     assert compile_with_driver([GRADIENT_VS, GRADIENT_FS]) == []
 
 
+def test_compile_with_driver_reports_preprocessor_errors(gl_context: object) -> None:
+    # Mesa's preprocessor says "0:2(6): preprocessor error: ...": a rejection like any other.
+    unterminated = frag("#version 110\n#if 1\nvoid main() { gl_FragColor = vec4(1.0); }\n", path="u.frag")
+    assert compile_with_driver([unterminated]) == [("u.frag", 2, 6, "error", "Unterminated #if")]
+    stopped = frag("#version 110\n#error not finished\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+                   path="s.frag")
+    assert compile_with_driver([stopped]) == [("s.frag", 2, 1, "error", "#error not finished")]
+
+
 def test_compile_with_driver_links_only_programs(gl_context: object) -> None:
     part = frag("#version 330\nvec3 tonemap(vec3 c) { return c / (c + vec3(1.0)); }\n", path="p.frag")
     assert compile_with_driver([part]) == []  # alone: compiled, not linked (no "lacks main")

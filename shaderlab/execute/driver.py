@@ -56,7 +56,11 @@ def compile_with_driver(sources: Sequence[ShaderSource]) -> list[DriverMessage]:
             handle, ok, log = rawgl.compile_shader(GL_STAGE_ENUMS[source.stage], _uncached(source.text))
             handles.append(handle)
             all_compiled &= ok
-            messages.extend(parse_driver_log(log, source.path))
+            found = parse_driver_log(log, source.path)
+            if not ok and not any(m[3] == "error" for m in found):  # a rejection is never lost
+                found.append((source.path, None, None, "error",
+                              log.strip() or "the driver rejected the shader and gave no message"))
+            messages.extend(found)
         if all_compiled and len(handles) > 1:
             _, log = rawgl.link_program(handles)
             messages.extend(m for m in parse_driver_log(log, sources[-1].path) if m not in messages)

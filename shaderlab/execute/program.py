@@ -19,8 +19,9 @@ from shaderlab.glsl.stages import Stage
 
 PROGRAM_CACHE_SIZE = 8
 
-# Mesa: "0:5(12): error: message" (source string 0, line 5, column 12); link messages lack a place.
-_MESA_LINE = re.compile(r"^\s*(\d+):(\d+)\((\d+)\):\s*(error|warning)\s*:\s*(.*)$")
+# Mesa: "0:5(12): error: message" (source string 0, line 5, column 12), "0:2(6): preprocessor
+# error: Unterminated #if" from its preprocessor; link messages lack a place.
+_MESA_LINE = re.compile(r"^\s*(\d+):(\d+)\((\d+)\):\s*(?:preprocessor\s+)?(error|warning)\s*:\s*(.*)$")
 _MESA_BARE = re.compile(r"^\s*(error|warning)\s*:\s*(.*?)\s*\.?$")
 _MODERNGL_TITLES = {"vertex_shader": Stage.VERTEX, "fragment_shader": Stage.FRAGMENT,
                     "geometry_shader": Stage.GEOMETRY, "tess_control_shader": Stage.TESS_CONTROL,
