@@ -1,8 +1,8 @@
-// GLSL 1.10 §6.1 Function Definitions: no promotion of argument types; half(3) matches no half(float) (no #version: version 110, 3.3).
+// GLSL 1.10 §6.1 Function Definitions: no promotion of argument types; halve(3) matches no halve(float) (no #version: version 110, 3.3).
 // Expected: fail.
-float half(float x) {
+float halve(float x) {
     return x * 0.5;
 }
 void main() {
-    gl_Position = gl_Vertex * half(3);
+    gl_Position = gl_Vertex * halve(3);
 }

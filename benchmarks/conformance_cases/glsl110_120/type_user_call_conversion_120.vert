@@ -1,9 +1,9 @@
 // GLSL 1.20 §6.1 Function Definitions: a call to a user function converts an int argument to its float parameter.
 // Expected: pass.
 #version 120
-float half(float x) {
+float halve(float x) {
     return x * 0.5;
 }
 void main() {
-    gl_Position = vec4(half(3));
+    gl_Position = vec4(halve(3));
 }
