@@ -12,7 +12,7 @@ import pytest
 from shaderlab.commands.lint import exit_code
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.lint.api import lint_paths
-from shaderlab.lint.limits import driver_limit, glslang_limit
+from shaderlab.lint.limits import driver_limit, glslang_limit, guarded_error
 
 CASES = Path(__file__).parent / "rule_cases"
 
@@ -72,6 +72,27 @@ def test_glslang_limits(found: list[Diagnostic], limit: bool) -> None:
 ])
 def test_driver_limits(found: list[tuple[str, int | None, int | None, str, str]], limit: bool) -> None:
     assert (driver_limit(found) is not None) is limit
+
+
+GUARDED = ("#version 450\n#extension GL_ARB_bindless_texture : require\n#ifndef GL_ARB_bindless_texture\n"
+           "#error GL_ARB_bindless_texture is not defined\n#endif\nvoid main() {}\n")
+STOPPED = [("a.frag", 4, 1, "error", "#error GL_ARB_bindless_texture is not defined")]
+
+
+@pytest.mark.parametrize(("text", "found", "limit"), [
+    # Mesa's preprocessor stops at the file's own #error on an extension it enables: a limit.
+    (GUARDED, STOPPED, True),
+    (GUARDED.replace("#ifndef GL_ARB_bindless_texture", "#if !defined(GL_ARB_bindless_texture) || 0"),
+     STOPPED, True),
+    # An #error outside any conditional, or on an extension the file does not enable: a verdict.
+    ("#version 110\n#extension GL_ARB_bindless_texture : require\n\n#error not finished\nvoid main() {}\n",
+     [("a.frag", 4, 1, "error", "#error not finished")], False),
+    (GUARDED.replace("#extension GL_ARB_bindless_texture : require\n", "\n"), STOPPED, False),
+    (GUARDED, [("a.frag", 6, 1, "error", "`x' undeclared")], False),
+])
+def test_an_error_directive_on_a_missing_extension_is_a_limit(
+        text: str, found: list[tuple[str, int | None, int | None, str, str]], limit: bool) -> None:
+    assert (guarded_error(found, text) is not None) is limit
 
 
 @pytest.mark.parametrize(("case", "plain", "driven"), [

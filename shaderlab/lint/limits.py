@@ -105,3 +105,33 @@ def yield_glslang_limits(diagnostics: list[Diagnostic],
     return [d._replace(severity=Severity.WARNING, message=d.message + " (glslang's own limit: "
                        "with --driver the GL driver's verdict decides)")
             if d.severity is Severity.ERROR else d for d in diagnostics]
+
+
+_EXTENSION_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*extension[ \t]+(\w+)[ \t]*:", re.MULTILINE)
+_CONDITIONAL = re.compile(r"^[ \t]*#[ \t]*(if|ifdef|ifndef|elif|else|endif)\b(.*)$")
+
+
+def guarded_error(messages: Sequence[DriverMessage], text: str) -> str | None:
+    """The driver's first error, when it is the file's own ``#error`` under a conditional on an
+    extension the file enables (``#ifndef GL_ARB_x`` / ``#error`` / ``#endif``): the compiler
+    defines an extension's macro only where it supports the extension, so the file stopped the
+    compile because the driver lacks the extension. Mesa's preprocessor stops at ``#error``, so
+    no message of its own says so."""
+    errors = [m for m in messages if m[3] == "error"]
+    if not errors or not errors[0][4].startswith("#error") or errors[0][1] is None:
+        return None
+    enabled = {name for name in _EXTENSION_DIRECTIVE.findall(text) if name != "all"}
+    conditions: list[str] = []
+    for line in text.splitlines()[:errors[0][1] - 1]:
+        match = _CONDITIONAL.match(line)
+        if match is None:
+            continue
+        word, rest = match.groups()
+        if word in ("if", "ifdef", "ifndef"):
+            conditions.append(rest)
+        elif word == "endif" and conditions:
+            conditions.pop()
+        elif word in ("elif", "else") and conditions:
+            conditions[-1] += " " + rest
+    names = {name for condition in conditions for name in re.findall(r"\w+", condition)}
+    return errors[0][4] if names & enabled else None

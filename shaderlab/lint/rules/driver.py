@@ -31,7 +31,12 @@ from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.stages import Stage
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import ShaderFile
-from shaderlab.lint.limits import DriverMessage, driver_limit, glslang_limit
+from shaderlab.lint.limits import (
+    DriverMessage,
+    driver_limit,
+    glslang_limit,
+    guarded_error,
+)
 from shaderlab.lint.rules.base import AstRule, declaration_line
 from shaderlab.lint.rules.portability import version_directive
 
@@ -130,7 +135,7 @@ class DriverRejects(_DriverRule):
     def check(self, context: FileContext) -> Iterable[Diagnostic]:
         if context.driver is None or (_glslang_errors(context) and glslang_limit(context.glslang) is None):
             return []
-        limit = driver_limit(context.driver)
+        limit = driver_limit(context.driver) or guarded_error(context.driver, context.file.text)
         alike = read_alike(context)
         severity = Severity.ERROR if limit is None and alike else Severity.WARNING
         why = (" (the driver's own limit, not a verdict on the GLSL)" if limit is not None else
