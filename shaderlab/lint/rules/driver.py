@@ -122,11 +122,12 @@ class DriverRejects(_DriverRule):
                "other; one that speaks ES (precision qualifiers, GL_ES) glslang reads as GLSL ES "
                "1.00: the engines that ship such files prepend their own #version (and defines), "
                "so the driver's GLSL 1.10 reading gets a warning")
-    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) the driver rejects 20 "
-                 "files glslang accepts: 17 for its own limits (warnings), 3 trusted (errors), "
-                 "of which the suite expects 1 to fail; cppRelaxSkipTokensErrors.vert (Mesa's "
-                 "preprocessor reads a skipped #if 0 block) and precise_struct_block.vert "
-                 "(Mesa's parser lacks precise on a block member) are Mesa's own defects")
+    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) the driver rejects 21 "
+                 "files glslang accepts: 19 for its own limits (warnings), 2 trusted (errors) that "
+                 "the suite expects to pass, both Mesa's own defects: cppRelaxSkipTokensErrors.vert "
+                 "(Mesa's preprocessor reads a skipped #if 0 block) and precise_struct_block.vert "
+                 "(Mesa's parser lacks precise on a block member); on the GLSL 1.10/1.20 suite no "
+                 "trusted rejection is wrong")
     bad_example = ("#version 110\nvoid main() {\n    const float x = sin(1.0);\n"
                    "    gl_FragColor = vec4(x);\n}\n")
     good_example = ("#version 110\nvoid main() {\n    float x = sin(1.0);\n"
@@ -177,8 +178,9 @@ class DriverAccepts(_DriverRule):
     severity = Severity.WARNING
     summary = "glslang rejects what the GL driver (lint --driver) accepts: portable code must pass both"
     assumes = "only with --driver; glslang's error stays reported as well, and decides the exit status"
-    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) glslang rejects 11 "
-                 "files the driver accepts; the suite expects 10 of them to fail (Mesa is lenient)")
+    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) glslang rejects 3 "
+                 "files the driver accepts; the suite expects 2 of them to fail (Mesa is lenient: "
+                 "420_size_gl_in.geom, glsl.430.layoutOffset.error.vert)")
     bad_example = ("#version 330 core\n#extension GL_ARB_arrays_of_arrays : enable\nout vec4 c;\n"
                    "void main() {\n    float a[2][2];\n    a[0][0] = 1.0;\n    c = vec4(a[0][0]);\n}\n")
     good_example = "#version 330 core\nout vec4 c;\nvoid main() {\n    c = vec4(1.0);\n}\n"

@@ -29,9 +29,11 @@ class FragColorAndFragData(AstRule):
                "round. Static: an assignment anywhere in the file's functions counts, taken or not. "
                "Only one file is judged (a program linking two fragment shader objects, one writing "
                "each, is not seen)")
-    precision = ("no finding on the 12-repository corpus nor on the valid files of glslang's "
-                 "suite; the invalid files of the GLSL 1.10/1.20 conformance cases that write both "
-                 "are found (benchmarks/conformance.md)")
+    precision = ("no finding on the 12-repository corpus; on glslang's 178 compile tests one, "
+                 "330comp.frag, which glslang's own linker rejects for it ('Cannot use both "
+                 "gl_FragColor and gl_FragData') while the suite counts compile errors only; the "
+                 "GLSL 1.10/1.20 conformance cases that write both are found "
+                 "(benchmarks/conformance.md)")
     bad_example = ("#version 110\nuniform bool mrt;\nvoid main() {\n    if (mrt)\n"
                    "        gl_FragData[0] = vec4(1.0);\n    else\n        gl_FragColor = vec4(1.0);\n}\n")
     good_example = ("#version 110\nvoid main() {\n    gl_FragData[0] = vec4(1.0);\n"
