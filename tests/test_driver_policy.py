@@ -61,6 +61,7 @@ def test_glslang_limits(found: list[Diagnostic], limit: bool) -> None:
     (mesa(("error", "GLSL 4.60 is not supported. Supported versions are: 1.10, 1.20")), True),
     (mesa(("error", "the compatibility profile is not supported")), True),
     (mesa(("error", "unrecognized layout identifier `set'")), True),
+    (mesa(("error", "include </color.glsl> not found")), True),
     (mesa(("warning", "extension `GL_KHR_shader_subgroup_vote' unsupported in compute shader"),
           ("error", "`gl_SubgroupInvocationID' undeclared"),
           ("error", "cannot construct `uvec4' from a non-numeric data type")), True),

@@ -60,6 +60,11 @@ GLSLANG = GLSLANG._replace(errors=GLSLANG.errors + _compiled(
     r"'\w+Lod' ?: required extension not requested: GL_ARB_shader_texture_lod",
     r"cannot nest a structure definition inside a structure"))
 
+# Mesa's preprocessor resolves #include (GL_ARB_shading_language_include) against the named
+# strings the application defines; the driver check defines none, so an include it cannot find
+# says nothing of the code (globjects' shaderincludes/test.frag, whose include glslang resolves).
+MESA = MESA._replace(errors=MESA.errors + _compiled(r"^include \S.* not found$"))
+
 
 def limit_reason(errors: Sequence[str], warnings: Iterable[str], patterns: Patterns) -> str | None:
     """The message that makes this rejection the compiler's own limit, or None (trusted)."""
