@@ -41,8 +41,17 @@ def _compiled(*patterns: str) -> tuple[re.Pattern[str], ...]:
     return tuple(re.compile(p) for p in patterns)
 
 
+# glslang: a missing extension, and its gating of GLSL 1.10 and 1.20 features the specification
+# gives without an extension or version condition: it asks for GL_ARB_shader_texture_lod before a vertex shader's
+# texture2DLod (GLSL 1.10 section 8.7: the Lod built-ins are the vertex shader's own; the
+# extension brings them to the fragment shader, where Mesa asks for it too), and it lacks the
+# embedded struct definitions of GLSL 1.10 (section 4.1.8; GLSL 1.20 removed them, and Mesa
+# rejects them there). Only these: glslang's "required extension not requested" for another
+# feature is the code's fault (460.frag's [[unroll]] without GL_EXT_control_flow_attributes).
 GLSLANG = Patterns(
-    errors=_compiled(r"extension not supported: "),
+    errors=_compiled(r"extension not supported: ",
+                     r"'\w+Lod' ?: required extension not requested: GL_ARB_shader_texture_lod",
+                     r"cannot nest a structure definition inside a structure"),
     warnings=_compiled(r"extension not supported: ", r"extension is only partially supported: "),
     cascades=_compiled(r"undeclared identifier", r"no matching overloaded function found",
                        r"syntax error", r"not supported for this version or the enabled extensions"),
@@ -54,12 +63,16 @@ GLSLANG_FUNCTION_GAPS = _compiled(r"^'inverse' ?: no matching overloaded functio
 _EXTENSION_ON = re.compile(r"^[ \t]*#[ \t]*extension[ \t]+(?!all\b)\w+[ \t]*:[ \t]*(?:require|enable)\b",
                            re.MULTILINE)
 # Mesa's GLSL compiler (the llvmpipe driver here).
+# Mesa's preprocessor resolves #include (GL_ARB_shading_language_include) against the named
+# strings the application defines; the driver check defines none, so an include it cannot find
+# says nothing of the code (globjects' shaderincludes/test.frag, whose include glslang resolves).
 MESA = Patterns(
     # An #error of the shader's own that fires in Mesa but not in glslang took its branch on a
     # macro the two define differently: an extension's (#ifndef GL_ARB_bindless_texture), a
     # version's or a profile's, which is the driver's implementation, not the code.
     errors=_compiled(r"extension `[^']+' unsupported in ", r"is not supported\. Supported versions are",
-                     r"profile is not supported", r"unrecognized layout identifier", r"^#error\b"),
+                     r"profile is not supported", r"unrecognized layout identifier", r"^#error\b",
+                     r"^include \S.* not found$"),
     warnings=_compiled(r"extension `[^']+' unsupported in "),
     cascades=_compiled(r"undeclared", r"no function with name", r"no matching function",
                        r"syntax error"),

@@ -7,9 +7,10 @@ SL101-SL105    cross-stage and interface (SL101/SL102: shaderlab.lint.interface)
 SL201-SL204    portability
 SL301-SL305    dead interface
 SL306          completeness (a stage file without main)
+SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
+SL511          fragment outputs (GLSL errors glslang 13.1.1 misses)
 SL611-SL612    interface array sizes GLSL 1.50 fixes at compile time
 SL613          deprecated storage on an interface block member
-SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
 SL801-SL803    the GL driver as a second compiler (``lint --driver``)
 SL900          unused suppression (shaderlab.lint.noqa)
 =============  ==========================================================
@@ -24,6 +25,7 @@ from shaderlab.lint.rules import (
     cross_stage,
     dead_interface,
     driver,
+    fragment_outputs,
     interface_arrays,
     lighting,
     portability,
@@ -44,7 +46,7 @@ def _registry(rules: Iterable[Rule]) -> dict[str, Rule]:
 # In the order the families were always run in (the findings' order within a line follows it).
 RULES: dict[str, Rule] = _registry([
     *INTERFACE_RULES, *dead_interface.RULES, *cross_stage.RULES, *driver.RULES, *lighting.RULES,
-    *portability.RULES, *completeness.RULES, *interface_arrays.RULES,
+    *portability.RULES, *completeness.RULES, *fragment_outputs.RULES, *interface_arrays.RULES,
     *block_members.RULES,
 ])
 

@@ -21,13 +21,21 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from shaderlab.compile.options import needs_options
+from shaderlab.compile.options import (
+    DESKTOP_DEFAULT_VERSION,
+    default_version,
+    needs_options,
+)
 from shaderlab.compile.project import gl_source
 from shaderlab.diagnostics import Diagnostic, Severity
 from shaderlab.glsl.stages import Stage
 from shaderlab.lint.context import FileContext
 from shaderlab.lint.files import ShaderFile
-from shaderlab.lint.limits import DriverMessage, driver_limit, glslang_limit
+from shaderlab.lint.limits import (
+    DriverMessage,
+    driver_limit,
+    glslang_limit,
+)
 from shaderlab.lint.rules.base import AstRule, declaration_line
 from shaderlab.lint.rules.portability import version_directive
 
@@ -109,13 +117,16 @@ class DriverRejects(_DriverRule):
                "implementation limit of the driver (an extension it lacks, a version or profile "
                "it does not support, a layout qualifier it does not implement): then it is a "
                "portability warning (shaderlab.lint.limits, docs/rules-policy.md). A file without "
-               "#version gets a warning too: engines prepend #version (and defines) when they "
-               "load such a file, so GLSL 1.10, the version the driver reads, is a guess")
-    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) the driver rejects 20 "
-                 "files glslang accepts: 17 for its own limits (warnings), 3 trusted (errors), "
-                 "of which the suite expects 1 to fail; cppRelaxSkipTokensErrors.vert (Mesa's "
-                 "preprocessor reads a skipped #if 0 block) and precise_struct_block.vert "
-                 "(Mesa's parser lacks precise on a block member) are Mesa's own defects")
+               "#version is GLSL 1.10, for the driver and for glslang, and is judged like any "
+               "other; one that speaks ES (precision qualifiers, GL_ES) glslang reads as GLSL ES "
+               "1.00: the engines that ship such files prepend their own #version (and defines), "
+               "so the driver's GLSL 1.10 reading gets a warning")
+    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) the driver rejects 21 "
+                 "files glslang accepts: 19 for its own limits (warnings), 2 trusted (errors) that "
+                 "the suite expects to pass, both Mesa's own defects: cppRelaxSkipTokensErrors.vert "
+                 "(Mesa's preprocessor reads a skipped #if 0 block) and precise_struct_block.vert "
+                 "(Mesa's parser lacks precise on a block member); on the GLSL 1.10/1.20 suite no "
+                 "trusted rejection is wrong")
     bad_example = ("#version 110\nvoid main() {\n    const float x = sin(1.0);\n"
                    "    gl_FragColor = vec4(x);\n}\n")
     good_example = ("#version 110\nvoid main() {\n    float x = sin(1.0);\n"
@@ -125,11 +136,12 @@ class DriverRejects(_DriverRule):
         if context.driver is None or (_glslang_errors(context) and glslang_limit(context.glslang) is None):
             return []
         limit = driver_limit(context.driver)
-        versioned = version_directive(context.file.text) is not None
-        severity = Severity.ERROR if limit is None and versioned else Severity.WARNING
+        alike = read_alike(context)
+        severity = Severity.ERROR if limit is None and alike else Severity.WARNING
         why = (" (the driver's own limit, not a verdict on the GLSL)" if limit is not None else
-               "" if versioned else " (the file has no #version: the driver read it as GLSL 1.10, "
-               "and a host that prepends #version reads it otherwise)")
+               "" if alike else " (the file has no #version and speaks ES: glslang read it as "
+               "GLSL ES 1.00, the driver as GLSL 1.10, and a host that prepends #version reads it "
+               "otherwise)")
         found = []
         for _, line, column, _, message in _errors(context.driver):
             if not line:  # a link message, or Mesa's 0:0 for a whole-shader check
@@ -137,6 +149,17 @@ class DriverRejects(_DriverRule):
             found.append(Diagnostic(str(context.file.path), line, column, self.code, severity,
                                     f"the GL driver rejects what glslang accepted: {message}{why}"))
         return found
+
+
+def read_alike(context: FileContext) -> bool:
+    """Whether glslang and the driver read the file as the same GLSL: it has #version, or glslang
+    too read it as desktop GLSL 1.10, the version the specification gives a file without one.
+    A file without #version that speaks ES (precision qualifiers, GL_ES), or shares a program
+    with one that does, glslang reads as GLSL ES 1.00 (shaderlab.compile.options)."""
+    if version_directive(context.file.text) is not None:
+        return True
+    texts = [context.file.text, *(f.text for program in context.programs for f in program.values())]
+    return default_version(*(text.encode("utf-8", "replace") for text in texts)) == DESKTOP_DEFAULT_VERSION
 
 
 def _quoted_declaration(context: FileContext, message: str) -> tuple[int | None, int | None]:
@@ -154,8 +177,9 @@ class DriverAccepts(_DriverRule):
     severity = Severity.WARNING
     summary = "glslang rejects what the GL driver (lint --driver) accepts: portable code must pass both"
     assumes = "only with --driver; glslang's error stays reported as well, and decides the exit status"
-    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) glslang rejects 11 "
-                 "files the driver accepts; the suite expects 10 of them to fail (Mesa is lenient)")
+    precision = ("on glslang's 178 compile tests (docs/rules-policy.md) glslang rejects 3 "
+                 "files the driver accepts; the suite expects 2 of them to fail (Mesa is lenient: "
+                 "420_size_gl_in.geom, glsl.430.layoutOffset.error.vert)")
     bad_example = ("#version 330 core\n#extension GL_ARB_arrays_of_arrays : enable\nout vec4 c;\n"
                    "void main() {\n    float a[2][2];\n    a[0][0] = 1.0;\n    c = vec4(a[0][0]);\n}\n")
     good_example = "#version 330 core\nout vec4 c;\nvoid main() {\n    c = vec4(1.0);\n}\n"
