@@ -135,3 +135,37 @@ def test_colors_given_apart_from_the_terms_decide() -> None:
         "the ambient term differs by a factor that varies from case to case "
         "(check its exponent and the vectors it is computed from)")
     assert explain_terms(actual, expected, terms, colors=colors) is None
+
+
+def test_a_highlight_the_gate_removes_is_named_a_missing_gate_only_when_it_is_exactly_that() -> None:
+    from shaderlab.compare.tolerance import explain_gate
+
+    gate = np.array([[0.0, 0.0, 0.0], [0.12, 0.06, 0.03], [0.2, 0.1, 0.05]])
+    assert explain_gate(gate * 1.001, gate) == (
+        "the specular term is not gated: the shader adds a highlight where the light is behind the "
+        "surface (N.L < 0), where the spec's model has none")
+    assert explain_gate(gate * 2.0, gate) is None  # twice the highlight: some other mistake
+    assert explain_gate(gate + [[0.1, 0.0, 0.0]] * 3, gate) is None
+    assert explain_gate(gate, np.zeros_like(gate)) is None  # the gate removes nothing here
+
+
+def test_a_term_off_by_a_factor_is_not_named_when_the_cases_that_pass_would_have_failed_too() -> None:
+    ambient = np.tile([[0.06, 0.03, 0.015]], (4, 1))
+    terms = {"ambient": ambient[:1], "diffuse": np.zeros((1, 3)), "specular": np.zeros((1, 3))}
+    expected = ambient[:1]
+    actual = expected * 3.0  # one failing case: three times its ambient, or anything of its hue
+    assert explain_terms(actual, expected, terms) == "the ambient term is about 3x too large"
+    assert explain_terms(actual, expected, terms, plausible=lambda term, c: False) is None
+
+
+def test_the_cases_that_pass_veto_a_factor_they_would_have_shown() -> None:
+    from shaderlab.compare.tolerance import Tolerance, compare_output
+    from shaderlab.compare.verdict import _passing_agree
+
+    ambient = np.tile([[0.06, 0.03, 0.015]], (4, 1))
+    actual = ambient.copy()
+    actual[0] *= 3.0  # only case 0 is off: its ambient is no more wrong than the others'
+    check = compare_output("color", actual, ambient, Tolerance(atol=1e-4, rtol=1e-4))
+    plausible = _passing_agree({"ambient": ambient}, check, np.arange(4))
+    assert not plausible("ambient", 2.0)  # 3x ambient everywhere would fail cases 1-3 too
+    assert plausible("ambient", 1e-5)

@@ -3,7 +3,7 @@ term a failure points to. Pure functions over arrays; imports NumPy only, never 
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -122,6 +122,9 @@ EXPLAINED_SHARE = 0.9
 # INDEPENDENT_SINE of its length away from the span of the others over the cases.
 STRICT_SHARE = 0.99
 INDEPENDENT_SINE = 0.1
+# A residual this close to 1x the highlight a gate removes is that highlight (float32 pow's error
+# stays far below it).
+GATE_SLACK = 0.02
 # A fitted coefficient this close to -1 / +1 reads as "missing" / "appears twice".
 COEFFICIENT_SLACK = 0.1
 # Constant terms whose doubling is usually the same term added twice (global + light ambient
@@ -202,6 +205,7 @@ def explain_terms(
     actual_rgb: np.ndarray, expected_rgb: np.ndarray, terms: Mapping[str, np.ndarray],
     *, colors: Mapping[str, np.ndarray] | None = None,
     specular_cosine: np.ndarray | None = None, shininess: np.ndarray | None = None,
+    plausible: Callable[[str, float], bool] | None = None,
 ) -> str | None:
     """Which lighting term the difference comes from, in words a student can act on; None when
     the spec cannot tell the terms apart or no single term explains it.
@@ -216,6 +220,8 @@ def explain_terms(
     only a constant multiple of a term explaining STRICT_SHARE is named, and only when that
     term is linearly independent of the others over the cases (ambient, constant, against
     diffuse and specular, which vary); a case-by-case difference is then never attributed.
+    ``plausible(term, c)`` may veto a constant multiple: the caller knows the cases that pass,
+    where a term off by that factor would have failed too.
     """
     actual = np.asarray(actual_rgb, dtype=np.float64).reshape(-1, 3)
     expected = np.asarray(expected_rgb, dtype=np.float64).reshape(-1, 3)
@@ -238,7 +244,9 @@ def explain_terms(
     fits = [_fit(residual, values[:, i]) for i in range(len(names))]
     best = int(np.argmax([share for _, share in fits]))
     if fits[best][1] >= needed and (separated or _independent(values, best)):
-        return _words(names[best], fits[best][0])
+        if plausible is None or plausible(names[best], fits[best][0]):
+            return _words(names[best], fits[best][0])
+        return None
     if specular_cosine is not None and shininess is not None and "specular" in names:
         index = names.index("specular")
         cosine = np.asarray(specular_cosine, dtype=np.float64).reshape(-1)[rows][keep]
@@ -249,6 +257,20 @@ def explain_terms(
     if not separated:
         return None
     return _varying_term(residual, hues, names)
+
+
+def explain_gate(residual_rgb: np.ndarray, gate_rgb: np.ndarray) -> str | None:
+    """A residual that is the specular term the gate removes, exactly: the shader does not gate
+    its highlight on N.L. ``gate_rgb`` is the ungated minus the gated specular of each case."""
+    residual = np.asarray(residual_rgb, dtype=np.float64).reshape(-1, 3)
+    gate = np.asarray(gate_rgb, dtype=np.float64).reshape(-1, 3)
+    if not np.isfinite(residual).all() or not residual.any() or not gate.any():
+        return None
+    c, share = _fit(residual, gate)
+    if abs(c - 1.0) > GATE_SLACK or share < STRICT_SHARE:
+        return None
+    return ("the specular term is not gated: the shader adds a highlight where the light is behind "
+            "the surface (N.L < 0), where the spec's model has none")
 
 
 def _independent(values: np.ndarray, index: int) -> bool:

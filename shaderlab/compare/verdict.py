@@ -1,7 +1,7 @@
 """Compare a stage's outputs with their expectations: per-output summaries and the worst cases."""
 from __future__ import annotations
 
-from collections.abc import Collection, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -14,13 +14,16 @@ from shaderlab.compare.results import (
     OutputSummary,
     SpecResult,
 )
-from shaderlab.compare.tolerance import OutputCheck, explain_terms
+from shaderlab.compare.tolerance import OutputCheck, explain_gate, explain_terms
 from shaderlab.diagnostics import Diagnostic
 from shaderlab.spec.cases import CaseTable
 from shaderlab.spec.model import Spec
 
 SAMPLED_FAILURES_SHOWN = 3  # per output, worst first; every failing named case is shown too
 COMPONENT_NAMES = ("x/red", "y/green", "z/blue", "w/alpha")
+# A term is not named "c x off" when, off by that factor, it would fail more than this share of
+# the cases that pass.
+PASSING_VETO_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -72,7 +75,9 @@ def _compare_one(spec: Spec, table: CaseTable, expected: Expectations, name: str
     from shaderlab.compare.tolerance import compare_output
 
     values = expected.values[name]
-    got = np.asarray(actual, dtype=np.float64).reshape(table.count, -1)
+    # A runaway invocation leaves garbage, signalling NaNs among it: widening one is no error.
+    with np.errstate(invalid="ignore"):
+        got = np.asarray(actual, dtype=np.float64).reshape(table.count, -1)
     if spec.compare.get(name) == "direction":  # compare: {Normal: direction}
         values, got = _unit(values), _unit(got)
     rows = ~np.all(np.isnan(values), axis=1)  # rows with no expectation are not compared
@@ -85,7 +90,8 @@ def _compare_one(spec: Spec, table: CaseTable, expected: Expectations, name: str
                            allow_nonfinite=True)
     indices = np.flatnonzero(rows)
     bad = indices[~check.passed]
-    explanation = _cause(expected, name, got, values, bad, check, discarded, unwritten) if bad.size else None
+    explanation = (_cause(expected, name, got, values, bad, check, discarded, unwritten, indices)
+                   if bad.size else None)
     ratio = np.maximum(check.allowed, np.finfo(np.float64).tiny)
     np.divide(check.error, ratio, out=ratio)  # in place: one (n, k) array less
     summary = OutputSummary(name, int(rows.sum()), int(bad.size),
@@ -101,7 +107,8 @@ def _unit(vectors: np.ndarray) -> np.ndarray:
 
 
 def _cause(expected: Expectations, name: str, got: np.ndarray, values: np.ndarray, bad: np.ndarray,
-           check: OutputCheck, discarded: np.ndarray | None, unwritten: bool) -> str | None:
+           check: OutputCheck, discarded: np.ndarray | None, unwritten: bool,
+           indices: np.ndarray) -> str | None:
     """The likely cause of the failing rows ``bad``: what the shader did (never wrote the output,
     discarded the fragment), else which components or lighting term differ; None when unsure."""
     if unwritten:
@@ -115,13 +122,36 @@ def _cause(expected: Expectations, name: str, got: np.ndarray, values: np.ndarra
         return hint
     extras = expected.extras.get(name, {})
     terms = {t: v[bad] for t, v in expected.terms[name].items()}
+    if "ungated_specular" in extras and "specular" in terms:
+        gate = explain_gate(got[bad, :3] - values[bad, :3],
+                            np.asarray(extras["ungated_specular"])[bad] - terms["specular"])
+        if gate is not None:
+            return gate
     colors = {t: np.asarray(extras[f"color.{t}"])[bad] for t in terms if f"color.{t}" in extras}
     cosine = extras.get("specular_cosine")
     exponent = expected.shininess
     return explain_terms(
         got[bad, :3], values[bad, :3], terms, colors=colors or None,
         specular_cosine=None if cosine is None else np.asarray(cosine).reshape(-1)[bad],
-        shininess=None if exponent is None else np.broadcast_to(exponent, (len(got),))[bad])
+        shininess=None if exponent is None else np.broadcast_to(exponent, (len(got),))[bad],
+        plausible=_passing_agree(expected.terms[name], check, indices))
+
+
+def _passing_agree(terms: Mapping[str, np.ndarray], check: OutputCheck,
+                   indices: np.ndarray) -> Callable[[str, float], bool]:
+    """A veto for "term T is c x off": off by that factor in the cases that pass, T would have
+    failed them too. A residual found in a few cases (a missing gate, a corner) is no constant
+    factor of a term every case has. ``indices``: the case of each row ``check`` compared."""
+    passing = indices[check.passed]
+    allowed = check.allowed[check.passed][:, :3]
+
+    def plausible(term: str, c: float) -> bool:
+        values = np.asarray(terms[term], dtype=np.float64).reshape(-1, 3)[passing]
+        carrying = values.any(axis=1)
+        would_fail = (np.abs(c * values) > allowed).any(axis=1) & carrying
+        return bool(would_fail.sum() <= PASSING_VETO_SHARE * carrying.sum())
+
+    return plausible
 
 
 def _component_hint(check, width: int, lit: bool) -> str | None:  # type: ignore[no-untyped-def]

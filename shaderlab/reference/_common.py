@@ -117,6 +117,8 @@ def lit_result(outputs: dict[str, np.ndarray], terms: Terms,
         extras["specular_cosine"] = terms.specular_cosine
     if terms.undefined is not None:
         extras["undefined"] = terms.undefined
+    if terms.ungated_specular is not None and parts is None:
+        extras["ungated_specular"] = terms.ungated_specular
     colors = terms.colors if parts is None else part_colors
     for name, color in (colors or {}).items():
         extras[f"color.{name}"] = color

@@ -131,6 +131,9 @@ class Terms:
     # Each term's color before its geometric factor (light color * material color, summed over
     # the lights), (n, 3): what tells the terms apart in a residual (compare.explain_terms).
     colors: dict[str, np.ndarray] | None = None
+    # With specular_gate: the specular term as it would be without the gate, (n, 3). Where it
+    # differs from ``specular`` is where a shader that forgets the gate differs.
+    ungated_specular: np.ndarray | None = None
 
     @property
     def rgb(self) -> np.ndarray:
@@ -219,6 +222,7 @@ def shade(
     specular = np.zeros_like(ambient)
     diffuse_color = np.zeros_like(ambient)
     specular_color = np.zeros_like(ambient)
+    ungated = np.zeros_like(ambient) if options.specular_gate else None
     cosines: list[np.ndarray] = []
     undefined = _zero(normal)
     for i, light in enumerate(lights):  # a loop over lights (few), never over cases
@@ -233,6 +237,8 @@ def shade(
         half = half_vectors[i] if half_vectors is not None else None
         cosine, degenerate = _specular_cosine(n_hat, l_hat, l_raw, view, half, options)
         clamped = np.maximum(cosine, 0.0)
+        if ungated is not None:
+            ungated = ungated + light.specular[:, :3] * material.specular[:, :3] * glsl_pow(clamped, exponent)[:, None]
         if options.specular_gate:
             clamped = np.where(n_dot_l < 0.0, 0.0, clamped)
         factor = glsl_pow(clamped, exponent)
@@ -248,4 +254,4 @@ def shade(
     single = cosines[0] if len(cosines) == 1 else None
     emission = material.emission[:, :3].copy()
     colors = {"emission": emission, "ambient": ambient, "diffuse": diffuse_color, "specular": specular_color}
-    return Terms(emission, ambient, diffuse, specular, single, undefined, colors)
+    return Terms(emission, ambient, diffuse, specular, single, undefined, colors, ungated)
