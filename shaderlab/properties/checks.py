@@ -16,9 +16,14 @@ import numpy as np
 
 from shaderlab.errors import SpecError
 from shaderlab.properties.batches import _direction3
-from shaderlab.spec.expressions import ExpressionError, evaluate, parse_expression
+from shaderlab.spec.expressions import (
+    ExpressionError,
+    evaluate,
+    parse_expression,
+)
 from shaderlab.spec.model import Spec
-from shaderlab.spec.property_catalog import CATALOG, MEMBER_KEYS, role_name
+from shaderlab.spec.properties import names_from_map
+from shaderlab.spec.property_catalog import CATALOG, MEMBER_KEYS, ROLES, role_name
 
 Values = dict[str, np.ndarray]
 Overrides = dict[str, np.ndarray]
@@ -91,9 +96,9 @@ def make_context(spec: Spec, outputs: Mapping[str, int]) -> PropertyContext:
     stage = spec.stage.value
     known = {**spec.uniforms, **spec.inputs}
     names = {}
-    for role in ("position", "normal", "vertex", "mv_matrix", "norm_matrix", "light", "light_dir",
-                 "global_ambient", "material"):
-        name = role_name(role, stage, settings.names)
+    mapped = names_from_map(spec.model)
+    for role in ROLES:
+        name = settings.names.get(role) or mapped.get(role) or role_name(role, stage, {})
         if name is not None:
             names[role] = name
     light = names.get("light", "light")

@@ -13,7 +13,8 @@ from typing import Any
 
 from shaderlab.errors import SpecError, close_match_hint
 from shaderlab.glsl.stages import Stage
-from shaderlab.spec.model import PropertySettings
+from shaderlab.spec.expressions import is_plain_name
+from shaderlab.spec.model import ModelUse, PropertySettings
 from shaderlab.spec.property_catalog import CATALOG, MEMBER_KEYS, ROLES
 from shaderlab.spec.yaml_lines import LineDict, LineList
 
@@ -117,3 +118,21 @@ def _names(raw: LineDict, error: ErrorAt) -> dict[str, str]:
                         "names: {light.position: lightPos, light.diffuse: lightColor}" if role in MEMBER_KEYS
                         else None)
     return {str(k): str(v) for k, v in value.items()}
+
+
+def names_from_map(model: ModelUse | None) -> dict[str, str]:
+    """Roles the model's ``map:`` already names: a role is a model quantity of the same name
+    (``vertex: inPosition``), and a struct is the prefix its members are mapped under
+    (``light.diffuse: uLamp.diffuse`` makes ``uLamp`` the light), so a spec names its
+    interface once for the reference and the properties."""
+    if model is None:
+        return {}
+    plain = {key: target for key, target in model.mapping.items()
+             if isinstance(target, str) and is_plain_name(target)}
+    names = {role: plain[role] for role in ROLES if role in plain}
+    for struct in ("light", "material"):
+        prefixes = {target.rsplit(".", 1)[0] for key, target in plain.items()
+                    if key.startswith(struct + ".") and target.endswith("." + key.split(".", 1)[1])}
+        if len(prefixes) == 1:
+            names[struct] = prefixes.pop()
+    return names
