@@ -29,3 +29,10 @@ class Diagnostic(NamedTuple):
 
     def sort_key(self) -> tuple[str, int, int, str]:
         return (self.path, self.line or 0, self.column or 0, self.code)
+
+
+# The checker's notes on a spec's values against the shader's interface: a uniform the shader
+# uses that nothing sets (SPEC002), a value the reference reads that the shader does not declare
+# (SPEC004). They name the cause of a wrong output (a renamed or missing uniform) that no lighting
+# term explains, so every report of a failing case shows them.
+INTERFACE_NOTES = ("SPEC002", "SPEC004")

@@ -9,6 +9,7 @@ values — never a traceback into shaderlab.
 """
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -179,8 +180,17 @@ class SpecItem(pytest.Item):
         return self.path, (self.line - 1) if self.line else None, f"{self.path.name}: {self.name}"
 
 
+def _relative_path(path: str) -> str:
+    try:
+        relative = os.path.relpath(path)
+    except ValueError:
+        return path
+    return path if relative.startswith("..") else relative
+
+
 def _verdict(result: Any, kind: str, name: str) -> str | None:
     """The failure text for one item, or None when its part passed."""
+    from shaderlab.diagnostics import INTERFACE_NOTES
     from shaderlab.report.check_formats import (
         format_failure,
         format_result,
@@ -197,15 +207,17 @@ def _verdict(result: Any, kind: str, name: str) -> str | None:
         return None
     if result.reason in WHOLE_SPEC_REASONS or kind == "all":
         return "\n".join(format_result(result))
+    notes = [f"  {_relative_path(d.path)}:{d.line or 1}: {d.code} {d.message}" for d in result.diagnostics
+             if d.code in INTERFACE_NOTES]
     if kind == "case":
         mine = [f for f in result.failures if f.case == name]
-        return "\n".join(line for f in mine for line in format_failure(result.spec, f)) if mine else None
+        return "\n".join(notes + [line for f in mine for line in format_failure(result.spec, f, cause=True)]) if mine else None
     named = {f.case for f in result.failures if f.line is not None}
     sampled_failed = result.failed_cases - len(named)
     if sampled_failed <= 0:
         return None
     shown = [f for f in result.failures if f.line is None]
-    lines = [f"{sampled_failed} sampled case(s) fail"]
+    lines = [f"{sampled_failed} sampled case(s) fail", *notes]
     lines += [f"  {s.name}: {s.failed} of {s.cases} cases fail" + (f"; {s.explanation}" if s.explanation else "")
               for s in result.outputs if s.failed]
     lines += [line for f in shown for line in format_failure(result.spec, f)]

@@ -12,11 +12,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shaderlab.errors import SpecError, close_match_hint
+from shaderlab.errors import SpecError, close_match_hint, closest_match
 from shaderlab.glsl.declarations import Declarations
 from shaderlab.glsl.stages import Stage
 from shaderlab.spec.cases import CaseTable
-from shaderlab.spec.model import Mesh, Spec
+from shaderlab.spec.model import Mesh, ModelUse, Spec
 
 # Mesh arrays a shader attribute can take, and the vertex-model quantity each fills by default.
 MESH_ARRAYS = ("position", "normal", "texcoord")
@@ -85,8 +85,12 @@ def attribute_sources(spec: Spec, declared: Declarations) -> dict[str, str]:
     if use is not None:
         for quantity in MODELS[use.name].quantities_for(use.options):
             source = use.mapping.get(quantity.name, quantity.source)
-            if quantity.name in QUANTITY_ARRAY and isinstance(source, str) and source in declared.inputs:
+            if quantity.name not in QUANTITY_ARRAY or not isinstance(source, str):
+                continue
+            if source in declared.inputs:
                 sources[source] = QUANTITY_ARRAY[quantity.name]
+            elif source not in spec.uniforms and source not in spec.attributes.values():
+                _refuse_unfed(spec, use, quantity.name, source, declared)
     line = spec.line_of.get("attributes")
     for attribute, array in spec.attributes.items():
         if attribute not in declared.inputs:
@@ -97,6 +101,19 @@ def attribute_sources(spec: Spec, declared: Declarations) -> dict[str, str]:
                             hint="expected one of: " + ", ".join(MESH_ARRAYS))
         sources[attribute] = array
     return sources
+
+
+def _refuse_unfed(spec: Spec, use: ModelUse, quantity: str, source: str, declared: Declarations) -> None:
+    """The vertex model reads the mesh's array as an input the vertex shader does not declare:
+    the shader's input has another name, or the spec maps the quantity to the wrong one."""
+    inputs = list(declared.inputs)
+    close = closest_match(source, inputs)
+    declares = f"; it declares {', '.join(repr(n) for n in inputs)}" if inputs else "; it declares no inputs"
+    raise SpecError(f"the mesh's {QUANTITY_ARRAY[quantity]}s go to the vertex input '{source}' (the model's "
+                    f"'{quantity}'), which the vertex shader does not declare{declares}",
+                    path=str(spec.path), line=use.map_lines.get(quantity, use.line),
+                    hint=(f"name the shader's input '{source}' (not '{close}'), or map '{quantity}: {close}'"
+                          if close else f"map '{quantity}' to the shader's input under the vertex model's 'map:'"))
 
 
 def vertex_attributes(spec: Spec, mesh: MeshArrays, sources: Mapping[str, str],

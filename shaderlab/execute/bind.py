@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from shaderlab.diagnostics import Diagnostic, Severity
-from shaderlab.errors import SpecError, close_match_hint
+from shaderlab.errors import SpecError, close_match_hint, closest_match
 from shaderlab.glsl.declarations import Declarations
 from shaderlab.glsl.stages import Stage
 from shaderlab.glsl.types import GLSLType, Variable, type_from_name
@@ -125,6 +125,7 @@ def bind_stage(spec: Spec, stage: Stage, shader_path: str, declared: Declaration
             continue
         else:
             raise _undeclared(spec, name, line, shader_path, declared)
+    diagnostics += _undeclared_model_values(spec, shader_path, declared, helper_names)
     for name in spec.textures:
         if name not in declared.uniforms:
             raise _undeclared(spec, name, spec.line_of.get("textures"), shader_path, declared)
@@ -142,10 +143,18 @@ def require_inputs(spec: Spec, shader_path: str, declared: Declarations, active_
     """Every input the shader uses needs a value in every case."""
     for name in active_inputs:
         if name in declared.inputs and name not in table.values:
-            raise SpecError(f"input '{name}' of {shader_path} has no value", path=str(spec.path),
+            # The spec's own inputs the shader does not declare: the shader renamed one, most likely.
+            used = {n for value in _spec_values(spec).values() for n in value.depends_on}
+            fed = [n for n in spec.inputs if n not in declared.inputs and n not in declared.uniforms
+                   and n not in used]
+            close = closest_match(name, fed) or (fed[0] if len(fed) == 1 else None)
+            renamed = (f": the spec feeds '{close}', which {shader_path} does not declare (renamed?)"
+                       if close else "")
+            raise SpecError(f"input '{name}' of {shader_path} has no value{renamed}", path=str(spec.path),
                             line=spec.line_of.get("inputs", 1),
-                            hint=f"add '{name}' under 'inputs:' (a value, an expression or a domain) "
-                                 "or set it in every case")
+                            hint=(f"name the shader's input '{close}', or add '{name}' under 'inputs:'" if close
+                                  else f"add '{name}' under 'inputs:' (a value, an expression or a domain) "
+                                       "or set it in every case"))
 
 
 def check_output_names(spec: Spec, stage: Stage, shader_path: str, declared: Declarations) -> None:
@@ -172,6 +181,44 @@ def _undeclared(spec: Spec, name: str, line: int | None, shader_path: str,
     known = [*declared.uniforms, *declared.inputs]
     return SpecError(f"'{name}' is not an input or uniform of {shader_path}", path=str(spec.path),
                      line=line, hint=close_match_hint(name, known) if known else None)
+
+
+def _undeclared_model_values(spec: Spec, shader_path: str, declared: Declarations,
+                             model_reads: Iterable[str]) -> list[Diagnostic]:
+    """Uniforms the spec sets for the reference model alone that the shader does not declare: the
+    reference computes with them and the shader cannot, so its output differs for a reason no
+    lighting term explains (a uniform the shader lacks, or declares under another name). A helper
+    value that other values use (an eye position feeding the view matrix) is not one."""
+    read = set(model_reads) | {n for use in spec.models.values() for t in use.mapping.values()
+                               if isinstance(t, str) for n in _names_in(t, spec.uniforms)}
+    used = {n for value in _spec_values(spec).values() for n in value.depends_on}
+    names = [n for n in spec.uniforms if n in read and n not in used and spec.uniforms[n].preset is None
+             and n not in declared.uniforms and n not in declared.inputs]
+    groups: dict[str, list[str]] = {}
+    for name in names:
+        groups.setdefault(_base(name), []).append(name)
+    unset: dict[str, set[str]] = {}  # the shader's uniforms the spec sets no member of, by base
+    for name in declared.uniforms:
+        base = _base(name)
+        unset.setdefault(base, set()).add(name[len(base):])
+    for name in spec.uniforms:
+        unset.pop(_base(name), None)
+    notes = []
+    for base, members in groups.items():
+        what = f"'{members[0]}'" if len(members) == 1 else f"'{base}' ({', '.join(members)})"
+        suffixes = {m[len(base):] for m in members}
+        alike = [b for b, own in unset.items() if suffixes <= own]  # the same members, renamed
+        close = alike[0] if len(alike) == 1 else closest_match(base, list(unset))
+        message = (f"the spec sets {what} for the reference model, but {shader_path} does not declare "
+                   "it: the reference computes with it and the shader cannot")
+        message += f" (the shader declares '{close}': renamed?)" if close else " (a missing uniform?)"
+        notes.append(_note(spec, spec.uniforms[members[0]].line, "SPEC004", Severity.WARNING, message))
+    return notes
+
+
+def _base(name: str) -> str:
+    """A uniform's variable: ``light`` of ``light.position``, ``lights`` of ``lights[0].position``."""
+    return name.split(".", 1)[0].split("[", 1)[0]
 
 
 def _note(spec: Spec, line: int | None, code: str, severity: Severity, message: str) -> Diagnostic:
