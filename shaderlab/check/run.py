@@ -1,6 +1,7 @@
 """Check one spec: compile, bind, run on the GPU (in a child process), compare with the reference."""
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -115,8 +116,47 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
                      diagnostics=(*compiled, *binding.diagnostics))
     diagnostics = (*compiled, *binding.diagnostics, *_run_notes(spec, outcome, active.uniforms))
     unwritten = [name for name in declared.outputs if name not in declared.used]
-    return with_properties(_compare(spec, table, expected, outcome, binding.output_vars, diagnostics, unwritten),
-                           properties)
+    result = _compare(spec, table, expected, outcome, binding.output_vars, diagnostics, unwritten)
+    if result.reason in ("wrong output", "non-finite output") and not ORDER_DEPENDENT.search(job.text):
+        again = _start(execute_job, _reversed(job), options)()
+        if not isinstance(again, RunFailure):
+            again = replace(again, outputs={k: v[::-1] for k, v in again.outputs.items()})
+        if not isinstance(again, RunFailure) and not _same_outputs(outcome, again):
+            return _nondeterministic(result, outcome, again)
+    return with_properties(result, properties)
+
+
+# Built-ins whose value depends on where a case runs (its pixel, its vertex number, its
+# neighbours): a shader that reads them may change its outputs when the cases change places.
+ORDER_DEPENDENT = re.compile(r"\b(gl_FragCoord|gl_VertexID|gl_InstanceID|gl_PrimitiveID|gl_PointCoord|"
+                             r"dFdx\w*|dFdy\w*|fwidth\w*|interpolateAt\w+)\b")
+
+
+def _reversed(job: ExecuteJob) -> ExecuteJob:
+    """The same cases in the opposite order."""
+    binding = job.binding
+    inputs = {k: v[::-1].copy() for k, v in binding.inputs.items()}
+    groups = None if binding.groups is None else binding.groups[::-1].copy()
+    return replace(job, binding=replace(binding, inputs=inputs, groups=groups))
+
+
+def _same_outputs(first: ExecuteOutcome, second: ExecuteOutcome) -> bool:
+    """Bit for bit: the GPU gives the same bits for the same inputs, garbage aside."""
+    return first.outputs.keys() == second.outputs.keys() and all(
+        np.asarray(first.outputs[k]).tobytes() == np.asarray(second.outputs[k]).tobytes() for k in first.outputs)
+
+
+def _nondeterministic(result: SpecResult, first: ExecuteOutcome, second: ExecuteOutcome) -> SpecResult:
+    """Outputs that change between two runs of the same cases are no answer: every case fails,
+    and the properties, run on such outputs, count for nothing, so the score is the same on
+    every run. llvmpipe ends a loop after 65,535 iterations and leaves garbage in the outputs."""
+    differing = sorted(k for k in first.outputs
+                       if np.asarray(first.outputs[k]).tobytes() != np.asarray(second.outputs.get(k)).tobytes())
+    message = (f"{', '.join(repr(k) for k in differing)} changed between two runs of the same "
+               f"{result.cases} cases: the shader does not finish, most likely a loop that never ends "
+               "(llvmpipe stops a loop after 65,535 iterations and leaves garbage; a GPU would hang)")
+    return replace(result, status=FAILED, reason="nondeterministic output", message=message,
+                   failed_cases=result.cases, properties=())
 
 
 T = TypeVar("T")
