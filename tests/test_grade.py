@@ -79,7 +79,7 @@ def test_a_failing_visible_part_shows_the_case_expected_actual_and_where(graded:
     # The spec's named case comes before Hypothesis' shrunk one, with the summary's cause and the
     # scene's uniforms to reproduce it
     lines = output.splitlines()
-    assert lines[3:27] == [
+    assert lines[3:28] == [
         "  smallest failing case 'interpolated normal of length 0.5' (phong_fragment.yaml:43):",
         "    varyingVertPos = [1, -0.5, -5]",
         "    to_eye = [-1, 0.5, 5]",
@@ -101,13 +101,14 @@ def test_a_failing_visible_part_shows_the_case_expected_actual_and_where(graded:
         "      material.shininess = 51.2",
         "      material.emission = [0, 0, 0, 0]",
         "  properties: 4 of 6 hold (failing: reference, normal_length)",
+        "    normal_length expects: normalizing the normal input does not change the output",
         "  lint findings in your files that may explain it:",
-        lines[25],
+        lines[26],
         "lint deduction: -0.5 for SL401",
     ]
     # the rule's wording belongs to the lint rules; the place and the code are what explain it
-    assert lines[25].startswith("    phong.frag:35: SL401 'varyingNormal' is interpolated")
-    assert lines[27].startswith("  phong.frag:35: SL401 'varyingNormal' is interpolated")
+    assert lines[26].startswith("    phong.frag:35: SL401 'varyingNormal' is interpolated")
+    assert lines[28].startswith("  phong.frag:35: SL401 'varyingNormal' is interpolated")
 
 
 def test_a_hidden_part_stays_hidden(graded: Path) -> None:

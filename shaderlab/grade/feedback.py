@@ -12,12 +12,13 @@ from dataclasses import replace
 from pathlib import Path
 
 from shaderlab.compare.results import CaseFailure, SpecResult
-from shaderlab.diagnostics import Diagnostic, Severity
+from shaderlab.diagnostics import INTERFACE_NOTES, Diagnostic, Severity
 from shaderlab.grade.scoring import properties_of, property_passed
 from shaderlab.report.check_formats import format_failure, format_vector
 
 MAX_CASES_SHOWN = 1  # the smallest failing case; more buries the one that explains the bug
 MAX_LINT_SHOWN = 8
+MISSING_SEMICOLON = "expecting COMMA or SEMICOLON"  # glslang's words at the token after a missing ';'
 
 
 class Paths:
@@ -35,6 +36,13 @@ class Paths:
                 return resolved.relative_to(base).as_posix()
         return os.path.basename(path)
 
+    def text(self, message: str) -> str:
+        """A message with the submission's and the rubric's folders taken out of the paths in it
+        (a lint finding names the other stage's file)."""
+        for base in (self.submission, self.rubric_dir):
+            message = message.replace(f"{base.as_posix()}/", "")
+        return message
+
 
 vector = format_vector  # the check report's number format, for the grader's lines
 
@@ -43,19 +51,33 @@ def spec_lines(result: SpecResult, paths: Paths, findings: Sequence[Diagnostic])
     spec = paths.show(result.spec)
     if result.passed:
         return [f"PASS {spec}: {result.cases} cases"] + _property_summary(result)
-    lines = [f"FAIL {spec}: {result.reason}: {_message(result, paths)}"]
-    lines += [f"  {_diagnostic(d, paths)}" for d in result.diagnostics
-              if d.severity is Severity.ERROR and paths.show(d.path) != spec]
+    message = _message(result, paths)
+    lines = [f"FAIL {spec}: {result.reason}: {message}"]
+    errors = [d for d in result.diagnostics if d.severity is Severity.ERROR and paths.show(d.path) != spec]
+    # The first compile error is the message already: each error is said once, here or below.
+    lines += [f"  {_diagnostic(d, paths)}" for d in errors if _said(d, paths) not in message]
+    lines += [f"  {_diagnostic(d, paths)}" for d in result.diagnostics if d.code in INTERFACE_NOTES]
+    if MISSING_SEMICOLON in message:
+        lines.append("  glslang names the token after the mistake: a ';' is likely missing just before it, "
+                     "often at the end of the line above")
     for summary in result.outputs:
         if summary.failed:
             because = f"; {summary.explanation}" if summary.explanation else ""
             lines.append(f"  {summary.name}: {summary.failed} of {summary.cases} cases fail{because}")
     lines += _smallest_case(result, paths)
     lines += _property_summary(result)
+    said = {_diagnostic(d, paths) for d in errors}
+    findings = [d for d in findings if _diagnostic(d, paths) not in said]
     if findings:
         lines.append("  lint findings in your files that may explain it:")
         lines += [f"    {_diagnostic(d, paths)}" for d in findings[:MAX_LINT_SHOWN]]
     return lines
+
+
+def _said(diagnostic: Diagnostic, paths: Paths) -> str:
+    """How a failure's message quotes a diagnostic: ``file:line: message``."""
+    where = paths.show(diagnostic.path) + (f":{diagnostic.line}" if diagnostic.line else "")
+    return f"{where}: {diagnostic.message}"
 
 
 def _message(result: SpecResult, paths: Paths) -> str:
@@ -69,7 +91,7 @@ def _diagnostic(diagnostic: Diagnostic, paths: Paths) -> str:
         where += f":{diagnostic.line}"
         if diagnostic.column:
             where += f":{diagnostic.column}"
-    return f"{where}: {diagnostic.code} {diagnostic.message}"
+    return f"{where}: {diagnostic.code} {paths.text(diagnostic.message)}"
 
 
 def _smallest_case(result: SpecResult, paths: Paths) -> list[str]:
@@ -120,7 +142,12 @@ def _property_summary(result: SpecResult) -> list[str]:
         return []
     failed = [str(getattr(p, "name", "?")) for p in props if not property_passed(p)]
     text = f"  properties: {len(props) - len(failed)} of {len(props)} hold"
-    return [text + (f" (failing: {', '.join(failed)})" if failed else "")]
+    lines = [text + (f" (failing: {', '.join(failed)})" if failed else "")]
+    # What a failing property claims names the mistake ("normalizing the normal input does not
+    # change the output"); 'reference' claims only what the cases already said.
+    lines += [f"    {getattr(p, 'name', '?')} expects: {getattr(p, 'doc', '')}" for p in props
+              if not property_passed(p) and getattr(p, "name", "") != "reference" and getattr(p, "doc", "")]
+    return lines
 
 
 def lint_lines(findings: Sequence[Diagnostic], paths: Paths, deducted: dict[str, object]) -> list[str]:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from shaderlab.errors import UsageError, closest_match
-from shaderlab.glsl.stages import SHADER_EXTENSIONS, Stage
+from shaderlab.glsl.stages import SHADER_EXTENSIONS, Stage, name_parts
 from shaderlab.grade.rubric import Part, Rubric
 
 MAX_SHADER_BYTES = 256 * 1024  # far above any hand-written shader; keeps glslang and memory bounded
@@ -107,7 +107,7 @@ def _resolve(folder: Path, name: str, stage: Stage) -> tuple[Path | None, str | 
         if not _inside(target, folder):
             return None, f"{expected}: '{name}' is a link to a file outside the submission; submit the file itself"
     if not candidate.exists():
-        return None, f"{expected}, but it is not in the submission{_did_you_mean(folder, name)}"
+        return None, f"{expected}, but it is not in the submission{_did_you_mean(folder, name, stage)}"
     if not candidate.is_file():
         return None, f"{expected}: '{name}' is not a regular file"
     try:
@@ -143,11 +143,14 @@ def _inside(path: Path, folder: Path) -> bool:
     return path == folder or folder in path.parents
 
 
-def _did_you_mean(folder: Path, name: str) -> str:
-    """Names a student probably meant ("Phong.frag", "phong.frag.txt"), so the fix is obvious."""
+def _did_you_mean(folder: Path, name: str, stage: Stage) -> str:
+    """Names a student probably meant ("Phong.frag", "phong.frag.txt", "phong.fs"), so the fix is
+    obvious. A file whose name gives another stage ("phong.vert" for a missing "phong.frag") is
+    another shader, never the one to rename."""
     present = sorted(str(p.relative_to(folder)) for p in _files_in(folder))
-    lowered = {p.lower(): p for p in present}
-    close = lowered.get(name.lower()) or closest_match(name, present)
+    renamable = [p for p in present if name_parts(os.path.basename(p))[1] in (None, stage)]
+    lowered = {p.lower(): p for p in renamable}
+    close = lowered.get(name.lower()) or closest_match(name, renamable)
     if close is not None:
         return f" (found '{close}': rename it to '{name}')"
     shaders = [p for p in present if p.lower().endswith(SHADER_EXTENSIONS)]
