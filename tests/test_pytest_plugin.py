@@ -117,3 +117,22 @@ def test_a_spec_the_loader_cannot_handle_does_not_stop_collection(pytester: pyte
     result.stdout.fnmatch_lines(["*bomb.yaml:8: the spec expands to more than 100,000 values*"])
     outcomes = result.parseoutcomes()
     assert outcomes["failed"] == 1 and outcomes["passed"] >= 2
+
+
+def test_a_failing_case_of_an_own_interface_spec_names_the_cause(pytester: pytest.Pytester) -> None:
+    course = Path(__file__).parent / "data" / "own_interface"
+    folder = pytester.path / "specs"
+    folder.mkdir()
+    for name in ("gouraud_vertex.yaml", "lit_fragment.yaml", "gouraud.vert", "lit.frag"):
+        shutil.copy(course / name, folder / name)
+    students = course / "class"
+    result = pytester.runpytest_subprocess(
+        "specs", "-p", "no:cacheprovider",
+        "--shaderlab-shader", f"vertex={students / 'renamed_uniform' / 'gouraud.vert'}",
+        "--shaderlab-shader", f"fragment={students / 'no_gate' / 'lit.frag'}")
+    assert result.ret == 1
+    result.stdout.fnmatch_lines([
+        "*gouraud_vertex.yaml:29: SPEC004 the spec sets 'uLamp' (*) for the reference model, but gouraud.vert "
+        "does not declare it*(the shader declares 'uLight': renamed?)",
+        "*likely cause: the specular term is not gated*",
+    ])
