@@ -37,11 +37,14 @@ def _cause(result: SpecResult) -> str | None:
 
 
 # One color for every term: a difference that varies from case to case is no term's for sure.
+# A slip the model can make itself (L reversed, N.H for R.V) is named when the shader's output is
+# the model's with that slip (shaderlab.compare.variants).
 FLAT_CAUSES = {
     "no_normalize": None,
-    "reversed_light": None,
-    "fixed_view": None,
-    "blinn": "the specular term differs (fits a shininess of ~8.03 instead of 32)",
+    "reversed_light": ("the light vector points the wrong way: it must go from the surface to the light "
+                       "(light position - surface point)"),
+    "fixed_view": None,  # a constant view direction is no slip the model makes
+    "blinn": "the specular term uses Blinn-Phong's N.H where the spec expects Phong's R.V",
     "no_specular": "the specular term is missing",
 }
 
@@ -169,3 +172,30 @@ def test_the_cases_that_pass_veto_a_factor_they_would_have_shown() -> None:
     plausible = _passing_agree({"ambient": ambient}, check, np.arange(4))
     assert not plausible("ambient", 2.0)  # 3x ambient everywhere would fail cases 1-3 too
     assert plausible("ambient", 1e-5)
+
+
+def test_a_slip_is_named_only_when_the_outputs_are_the_models_with_that_slip() -> None:
+    from shaderlab.compare.variants import (
+        REVERSED_LIGHT,
+        VIEW_FROM_ORIGIN,
+        matching_variant,
+        variants,
+    )
+
+    q = {"position": np.array([[0.0, 0.0, 0.0]]), "light_position": np.array([[1.0, 2.0, 3.0]]),
+         "eye_position": np.array([[0.0, 0.0, 4.0]])}
+    slips = variants(q, {"specular": "blinn", "half_vector": "normalized", "specular_gate": False,
+                         "space": "world", "light": "point"})
+    assert [words for words, _, _ in slips][:2] == [REVERSED_LIGHT, VIEW_FROM_ORIGIN]
+    assert np.array_equal(slips[0][1]["light_position"], [[-1.0, -2.0, -3.0]])  # L = P - light
+    assert not any(words == VIEW_FROM_ORIGIN for words, _, _ in variants(q, {"space": "eye"}))
+
+    expected = np.zeros((10, 4))
+    slipped = np.full((10, 4), 0.5)
+    allowed = np.full((10, 4), 1e-4)
+    actual = slipped.copy()
+    assert matching_variant(actual, expected, allowed, lambda: [("the slip", slipped)]) == "the slip"
+    actual[:2] += 0.1  # 8 of 10 failing cases match: too few to be sure
+    assert matching_variant(actual, expected, allowed, lambda: [("the slip", slipped)]) is None
+    # A variant that changes nothing explains nothing.
+    assert matching_variant(expected + 1.0, expected, allowed, lambda: [("none", expected)]) is None

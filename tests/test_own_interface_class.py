@@ -69,6 +69,14 @@ CAUSES = {
                         "in the submission (found: 'gouraud.vert', 'lit.vert')"),
     "wrong_stage_name": (1, "(found 'lit.fs': rename it to 'lit.frag')"),
     "no_clamp": (1, "SL403 the dot product at line 19 scales a colour without a clamp"),
+    "light_sign": (1, "likely cause: the light vector points the wrong way: it must go from the surface "
+                      "to the light (light position - surface point)"),
+    "view_from_origin": (1, "likely cause: the view vector is taken from the origin, not from the eye "
+                            "position: V = normalize(eye position - surface point)"),
+    "wrong_normal_matrix": (0, "likely cause: the normals are transformed with the model-view matrix, not "
+                               "the normal matrix (its inverse transpose)"),
+    "half_unnormalized": (1, "likely cause: the half vector is built from the unnormalized light and view "
+                             "vectors: normalize L and V before adding them"),
 }
 
 

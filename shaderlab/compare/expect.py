@@ -1,7 +1,9 @@
 """What the outputs should be: the reference model's values, and explicit ``expect:`` values."""
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -20,6 +22,9 @@ class Expectations:
     # shader output -> {"undefined": (n,) bool where GLSL leaves the result undefined (not compared),
     #                   "specular_cosine": (n,) the specular base, to name a wrong exponent}
     extras: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+    # shader output -> the model's typical-slip variants there, (words, (n, k) values); computed
+    # on demand, for a failing output only (shaderlab.compare.variants)
+    variants: Callable[[str], list[tuple[str, np.ndarray]]] | None = field(default=None, compare=False)
 
 
 def model_quantities(spec: Spec, use: ModelUse, table: CaseTable) -> tuple[dict[str, np.ndarray], tuple[str, ...]]:
@@ -124,17 +129,19 @@ Prepared = tuple[dict[str, np.ndarray], tuple[str, ...]]  # model_quantities' re
 
 
 def expectations(spec: Spec, use: ModelUse | None, table: CaseTable, *, explicit: bool = True,
-                 prepared: Prepared | None = None) -> Expectations:
+                 prepared: Prepared | None = None, slips: bool = True) -> Expectations:
     """The expected value of each shader output: the model's, then explicit ``expect:`` values.
 
     ``prepared`` passes quantities already gathered by :func:`model_quantities` (where the spec's
-    mistakes are found), so the evaluation itself can overlap the GPU run.
+    mistakes are found), so the evaluation itself can overlap the GPU run. ``slips``: offer the
+    model's typical-slip variants to explain a failure (a property's many examples do without).
     """
     values: dict[str, np.ndarray] = {}
     terms: dict[str, dict[str, np.ndarray]] = {}
     extras: dict[str, dict[str, np.ndarray]] = {}
     shininess = None
     read: tuple[str, ...] = ()
+    variants: Callable[[str], list[tuple[str, np.ndarray]]] | None = None
     if use is not None:
         from shaderlab.reference import MODELS
 
@@ -151,9 +158,30 @@ def expectations(spec: Spec, use: ModelUse | None, table: CaseTable, *, explicit
             if output.name in result.extras:
                 extras[target] = result.extras[output.name]
         shininess = model.shininess(quantities, use.options)
+        variants = _variant_outputs(model, use, quantities, table.count) if slips else None
     if explicit:
         _explicit(spec, table, values)
-    return Expectations(values, terms, shininess, read, extras)
+    return Expectations(values, terms, shininess, read, extras, variants)
+
+
+def _variant_outputs(model: Any, use: ModelUse, quantities: dict[str, np.ndarray],
+                     count: int) -> Callable[[str], list[tuple[str, np.ndarray]]]:
+    def outputs(target: str) -> list[tuple[str, np.ndarray]]:
+        from shaderlab.compare.variants import variants
+
+        names = [o.name for o in model.outputs if use.outputs.get(o.name, o.target) == target]
+        if not names:
+            return []
+        found = []
+        for words, changed, options in variants(quantities, use.options):
+            try:
+                value = model.evaluate(changed, options).outputs[names[0]]
+            except (ValueError, KeyError):  # a variant this model cannot run
+                continue
+            found.append((words, np.asarray(value, dtype=np.float64).reshape(count, -1)))
+        return found
+
+    return outputs
 
 
 def _explicit(spec: Spec, table: CaseTable, values: dict[str, np.ndarray]) -> None:

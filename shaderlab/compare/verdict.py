@@ -15,6 +15,7 @@ from shaderlab.compare.results import (
     SpecResult,
 )
 from shaderlab.compare.tolerance import OutputCheck, explain_gate, explain_terms
+from shaderlab.compare.variants import matching_variant
 from shaderlab.diagnostics import Diagnostic
 from shaderlab.spec.cases import CaseTable
 from shaderlab.spec.model import Spec
@@ -90,8 +91,8 @@ def _compare_one(spec: Spec, table: CaseTable, expected: Expectations, name: str
                            allow_nonfinite=True)
     indices = np.flatnonzero(rows)
     bad = indices[~check.passed]
-    explanation = (_cause(expected, name, got, values, bad, check, discarded, unwritten, indices)
-                   if bad.size else None)
+    explanation = (_cause(expected, name, got, values, bad, check, discarded, unwritten, indices,
+                          direction=spec.compare.get(name) == "direction") if bad.size else None)
     ratio = np.maximum(check.allowed, np.finfo(np.float64).tiny)
     np.divide(check.error, ratio, out=ratio)  # in place: one (n, k) array less
     summary = OutputSummary(name, int(rows.sum()), int(bad.size),
@@ -108,7 +109,7 @@ def _unit(vectors: np.ndarray) -> np.ndarray:
 
 def _cause(expected: Expectations, name: str, got: np.ndarray, values: np.ndarray, bad: np.ndarray,
            check: OutputCheck, discarded: np.ndarray | None, unwritten: bool,
-           indices: np.ndarray) -> str | None:
+           indices: np.ndarray, *, direction: bool = False) -> str | None:
     """The likely cause of the failing rows ``bad``: what the shader did (never wrote the output,
     discarded the fragment), else which components or lighting term differ; None when unsure."""
     if unwritten:
@@ -117,6 +118,13 @@ def _cause(expected: Expectations, name: str, got: np.ndarray, values: np.ndarra
         dropped = int(np.count_nonzero(np.asarray(discarded, dtype=bool).reshape(-1)[bad]))
         if dropped:
             return f"the shader discarded the fragment in {dropped} of these {bad.size} cases"
+    if expected.variants is not None:
+        slips = expected.variants
+        slip = matching_variant(got[bad], values[bad], check.allowed[~check.passed],
+                                lambda: [(words, _unit(v[bad]) if direction else v[bad])
+                                         for words, v in slips(name)])
+        if slip is not None:
+            return slip
     hint = _component_hint(check, values.shape[1], name in expected.terms)
     if hint is not None or name not in expected.terms:
         return hint

@@ -109,7 +109,8 @@ def _smallest_case(result: SpecResult, paths: Paths) -> list[str]:
         lines = [f"  smallest failing case, found by property '{getattr(prop, 'name', '?')}':"]
         case = getattr(failure, "case", None)
         if isinstance(case, CaseFailure):
-            lines += _failure_lines(replace(case, explanation=_cause(result, case)), spec, result)[1:]
+            name = str(getattr(prop, "name", ""))
+            lines += _failure_lines(replace(case, explanation=_cause(result, case, name)), spec, result)[1:]
         text = getattr(failure, "yaml", "")
         if isinstance(text, str) and text.strip():
             lines.append("    as a case to paste under 'cases:' in a copy of the spec:")
@@ -118,11 +119,12 @@ def _smallest_case(result: SpecResult, paths: Paths) -> list[str]:
     return [line for failure in result.failures[:MAX_CASES_SHOWN] for line in _failure_lines(failure, spec, result)]
 
 
-def _cause(result: SpecResult, case: CaseFailure) -> str | None:
+def _cause(result: SpecResult, case: CaseFailure, prop: str) -> str | None:
     """A shrunk case's likely cause is its output's summary, never a second opinion from one case;
-    only where the spec's own cases all pass does the property's case speak for itself."""
+    only where the spec's own cases all pass does the property's case speak for itself. A
+    model-free property blames no term; 'reference' compares with the model, as the cases do."""
     summary = next((s for s in result.outputs if s.name == case.output and s.failed), None)
-    if case.explanation is None or summary is None:  # a model-free property blames no term
+    if summary is None or (case.explanation is None and prop != "reference"):
         return case.explanation
     return summary.explanation
 
