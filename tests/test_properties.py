@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import moderngl
+import numpy as np
 import pytest
 import yaml
 
@@ -313,3 +314,12 @@ def test_the_same_spec_elsewhere_draws_the_same_examples(gl_context: moderngl.Co
     # The file name does count: another name draws other batches (so the check above can fail).
     renamed = _spec_copy(tmp_path / "a", PHONG, ["finite"]).rename(tmp_path / "a" / "other_fragment.yaml")
     assert _property(_check(renamed), "finite").cases != results[0].cases
+
+
+def test_the_pasted_case_of_a_failing_example_takes_its_own_row_of_every_value() -> None:
+    from shaderlab.properties.runner import _row
+
+    shared = np.zeros((1, 4, 4))  # a uniform every case of the run shares: one row
+    assert _row(shared, 5).shape == (1, 4, 4)  # it was empty past case 1, and the check crashed
+    per_case = np.arange(6.0).reshape(6, 1)
+    assert _row(per_case, 4).tolist() == [[4.0]]

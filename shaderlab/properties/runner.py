@@ -131,7 +131,7 @@ class Evaluator:
         table = case_table(runs[0], count)
         outputs = self._execute(runs, table)
         if prop.expected is None:
-            expected = expectations(self.spec, self.spec.model, table, explicit=False)
+            expected = expectations(self.spec, self.spec.model, table, explicit=False, slips=False)
         else:
             expected = Expectations(prop.expected(self.context, runs, outputs), {}, self.shininess(runs[0]), ())
         comparison = compare_outputs(self.spec, table, expected, outputs[0], self.declared_outputs, shown, self.base)
@@ -284,12 +284,17 @@ def _reference_fails(evaluator: Evaluator, result: Example, index: int) -> bool:
     spec = evaluator.spec
     if spec.model is None:
         return False
-    single = {name: array[index:index + 1] for name, array in result.runs[0].items()}
+    single = {name: _row(array, index) for name, array in result.runs[0].items()}
     table = case_table(single, 1)
-    expected = expectations(spec, spec.model, table, explicit=False)
-    outputs = {name: array[index:index + 1] for name, array in result.outputs[0].items()}
+    expected = expectations(spec, spec.model, table, explicit=False, slips=False)
+    outputs = {name: _row(array, index) for name, array in result.outputs[0].items()}
     comparison = compare_outputs(spec, table, expected, outputs, evaluator.declared_outputs, (), {})
     return bool(comparison.failed.any())
+
+
+def _row(array: np.ndarray, index: int) -> np.ndarray:
+    """Case ``index`` of a run's values, as one row; a value every case shares is one row already."""
+    return array[:1] if len(array) == 1 else array[index:index + 1]
 
 
 def run_properties(job: PropertyJob) -> tuple[PropertyResult, ...]:
