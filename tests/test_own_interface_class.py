@@ -158,5 +158,7 @@ def test_a_loop_that_never_ends_fails_the_same_way_on_every_run_and_warns_nothin
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # its garbage holds signalling NaNs: widening them is no error
         results = [check_spec(COURSE / "gouraud_vertex.yaml", loop, CheckOptions(isolate=False)) for _ in range(2)]
-    assert [(r.reason, r.failed_cases, r.cases, r.properties) for r in results] == [
-        ("nondeterministic output", 202, 202, ())] * 2
+    assert [(r.reason, r.failed_cases, r.cases, r.properties, r.failures) for r in results] == [
+        ("nondeterministic output", 202, 202, (), ())] * 2
+    assert results[0].outputs == results[1].outputs  # no garbage value is shown
+    assert {(o.failed, o.explanation) for o in results[0].outputs} == {(202, None)}

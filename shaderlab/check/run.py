@@ -1,6 +1,7 @@
 """Check one spec: compile, bind, run on the GPU (in a child process), compare with the reference."""
 from __future__ import annotations
 
+import math
 import re
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -155,8 +156,10 @@ def _nondeterministic(result: SpecResult, first: ExecuteOutcome, second: Execute
     message = (f"{', '.join(repr(k) for k in differing)} changed between two runs of the same "
                f"{result.cases} cases: the shader does not finish, most likely a loop that never ends "
                "(llvmpipe stops a loop after 65,535 iterations and leaves garbage; a GPU would hang)")
+    # Nothing of the garbage is shown: the same submission gets the same words on every run.
+    outputs = tuple(replace(o, failed=o.cases, worst_ratio=math.inf, explanation=None) for o in result.outputs)
     return replace(result, status=FAILED, reason="nondeterministic output", message=message,
-                   failed_cases=result.cases, properties=())
+                   failed_cases=result.cases, properties=(), outputs=outputs, failures=())
 
 
 T = TypeVar("T")
