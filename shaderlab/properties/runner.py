@@ -137,7 +137,7 @@ class Evaluator:
         table = case_table(runs[0], count)
         outputs = self._execute(runs, table)
         if prop.expected is None:
-            expected = expectations(self.spec, self.spec.model, table, explicit=False)
+            expected = expectations(self.spec, self.spec.model, table, explicit=False, slips=False)
         else:
             expected = Expectations(prop.expected(self.context, runs, outputs), {}, self.shininess(runs[0]), ())
         comparison = compare_outputs(self.spec, table, expected, outputs[0], self.declared_outputs, shown, self.base)
@@ -296,7 +296,7 @@ def _reference_fails(evaluator: Evaluator, result: Example, index: int) -> bool:
         return False
     single = {name: _row(array, index) for name, array in result.runs[0].items()}
     table = case_table(single, 1)
-    expected = expectations(spec, spec.model, table, explicit=False)
+    expected = expectations(spec, spec.model, table, explicit=False, slips=False)
     outputs = {name: _row(array, index) for name, array in result.outputs[0].items()}
     comparison = compare_outputs(spec, table, expected, outputs, evaluator.declared_outputs, (), {})
     return bool(comparison.failed.any())
