@@ -1,8 +1,6 @@
 """Check one spec: compile, bind, run on the GPU (in a child process), compare with the reference."""
 from __future__ import annotations
 
-import math
-import re
 import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -12,6 +10,12 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
+from shaderlab.check.rerun import (
+    ORDER_DEPENDENT,
+    nondeterministic,
+    reversed_cases,
+    same_outputs,
+)
 from shaderlab.compare.expect import Expectations, expectations, model_quantities
 from shaderlab.compile import Compiled, CompileFailed, Compiler, declare, find_compiler
 from shaderlab.compile.check_cache import compile_cached
@@ -128,11 +132,11 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
     unwritten = [name for name in declared.outputs if name not in declared.used]
     result = _compare(spec, table, expected, outcome, binding.output_vars, diagnostics, unwritten)
     if result.reason in ("wrong output", "non-finite output") and not ORDER_DEPENDENT.search(job.text):
-        again = _start(execute_job, _reversed(job), options)()
+        again = _start(execute_job, reversed_cases(job), options)()
         if not isinstance(again, RunFailure):
             again = replace(again, outputs={k: v[::-1] for k, v in again.outputs.items()})
-        if not isinstance(again, RunFailure) and not _same_outputs(outcome, again):
-            return _nondeterministic(result, outcome, again)
+        if not isinstance(again, RunFailure) and not same_outputs(outcome, again):
+            return nondeterministic(result, outcome, again)
     if later:
         named_fails = any(f.line is not None for f in result.failures)
         ran = _properties_after(spec, job, options, declared, active.uniforms, used_inputs, model_inputs,
@@ -141,43 +145,6 @@ def _check(spec: Spec, options: CheckOptions, compiler: Compiler) -> SpecResult:
             return spec_result(spec, status=FAILED, reason=ran.reason, message=ran.message, **failed)
         properties = ran
     return with_properties(result, properties)
-
-
-# Built-ins whose value depends on where a case runs (its pixel, its vertex number, its
-# neighbours): a shader that reads them may change its outputs when the cases change places.
-ORDER_DEPENDENT = re.compile(r"\b(gl_FragCoord|gl_VertexID|gl_InstanceID|gl_PrimitiveID|gl_PointCoord|"
-                             r"dFdx\w*|dFdy\w*|fwidth\w*|interpolateAt\w+)\b")
-
-
-def _reversed(job: ExecuteJob) -> ExecuteJob:
-    """The same cases in the opposite order."""
-    binding = job.binding
-    inputs = {k: v[::-1].copy() for k, v in binding.inputs.items()}
-    groups = None if binding.groups is None else binding.groups[::-1].copy()
-    return replace(job, binding=replace(binding, inputs=inputs, groups=groups))
-
-
-def _same_outputs(first: ExecuteOutcome, second: ExecuteOutcome) -> bool:
-    """Bit for bit: the GPU gives the same bits for the same inputs, garbage aside."""
-    return first.outputs.keys() == second.outputs.keys() and all(
-        np.asarray(first.outputs[k]).tobytes() == np.asarray(second.outputs[k]).tobytes() for k in first.outputs)
-
-
-def _nondeterministic(result: SpecResult, first: ExecuteOutcome, second: ExecuteOutcome) -> SpecResult:
-    """Outputs that change between two runs of the same cases are no answer: every case fails,
-    and the properties, run on such outputs, count for nothing, so the score is the same on
-    every run. llvmpipe ends a loop after 65,535 iterations and leaves garbage in the outputs."""
-    differing = sorted(k for k in first.outputs
-                       if np.asarray(first.outputs[k]).tobytes() != np.asarray(second.outputs.get(k)).tobytes())
-    message = (f"{', '.join(repr(k) for k in differing)} changed between two runs of the same "
-               f"{result.cases} cases: the shader does not finish, most likely a loop that never ends "
-               "(llvmpipe stops a loop after 65,535 iterations and leaves garbage; a GPU would hang)")
-    from shaderlab.compare.results import FAILED
-
-    # Nothing of the garbage is shown: the same submission gets the same words on every run.
-    outputs = tuple(replace(o, failed=o.cases, worst_ratio=math.inf, explanation=None) for o in result.outputs)
-    return replace(result, status=FAILED, reason="nondeterministic output", message=message,
-                   failed_cases=result.cases, properties=(), outputs=outputs, failures=())
 
 
 T = TypeVar("T")
