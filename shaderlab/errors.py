@@ -60,11 +60,36 @@ class GLUnavailableError(ShaderlabError):
 
 
 def closest_match(word: str, choices: Iterable[str]) -> str | None:
-    """The choice ``word`` was most likely meant to be (difflib's ratio, cutoff 0.6), or None."""
+    """The choice ``word`` was most likely meant to be, or None: among the choices difflib finds
+    close (ratio cutoff 0.6), the fewest edits, where a look-alike (``O`` for ``0``, ``l`` for
+    ``1``) or a change of case counts half; then difflib's ratio, then the choices' order."""
     import difflib  # only on the way to an error message
 
-    close = difflib.get_close_matches(word, list(choices), n=1)
-    return close[0] if close else None
+    choices = list(choices)
+    close = difflib.get_close_matches(word, choices, n=len(choices) or 1)
+    if not close:
+        return None
+    ratio = {c: difflib.SequenceMatcher(None, word, c).ratio() for c in close}
+    return min(close, key=lambda c: (_edits(word, c), -ratio[c], choices.index(c)))
+
+
+_LOOK_ALIKE = str.maketrans("oOlLiIsSzZ", "0011115522")
+
+
+def _edits(word: str, choice: str) -> float:
+    """Levenshtein distance; a substitution between look-alike or case-changed letters costs 0.5."""
+    def cost(a: str, b: str) -> float:
+        if a == b:
+            return 0.0
+        return 0.5 if a.lower() == b.lower() or a.translate(_LOOK_ALIKE) == b.translate(_LOOK_ALIKE) else 1.0
+
+    previous = [float(j) for j in range(len(choice) + 1)]
+    for i, a in enumerate(word, 1):
+        current = [float(i)]
+        for j, b in enumerate(choice, 1):
+            current.append(min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost(a, b)))
+        previous = current
+    return previous[-1]
 
 
 def close_match_hint(word: str, choices: Iterable[str], *, listing: str = "expected one of: ",

@@ -35,7 +35,12 @@ def lint_part(
     compiled = {path: list(dict.fromkeys(found)) for path, found in compiled.items()}
     partners = _partners(programs)
     glslang: list[Diagnostic] = []
-    for path, diagnostics in compiled.items():
+    # In the order of the files given, whichever backend compiled them in which batches
+    order: dict[Path, int] = {}
+    for file in [*singles, *(f for program in programs for f in program)]:
+        order.setdefault(file.path, len(order))
+    for path in sorted(compiled, key=lambda p: order.get(p, len(order))):
+        diagnostics = compiled[path]
         file = by_path[path]
         glslang.extend(locate(d, file, partners.get(id(file), [])) for d in diagnostics)
     glslang_places = {(d.path, d.line) for d in glslang if d.code == "GL011" and d.line is not None}
