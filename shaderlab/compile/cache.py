@@ -52,6 +52,7 @@ _CHECK = 16  # bytes of BLAKE2b over an entry's payload, in front of it
 _PRUNED = ".pruned"  # in a namespace folder: its time is that of the last pruning
 _TEMPORARY = ".tmp"
 IDENTITY = "identity"  # the namespace of the identities' content digests
+_USER = os.geteuid() if hasattr(os, "geteuid") else 0  # only this user's entries are read
 
 
 def digest(data: bytes) -> bytes:
@@ -85,8 +86,11 @@ class Store:
         try:
             with os.fdopen(descriptor, "rb") as handle:
                 data = handle.read()
-                touched = os.fstat(handle.fileno()).st_mtime
+                seen = os.fstat(handle.fileno())
         except OSError:
+            return None
+        touched = seen.st_mtime
+        if seen.st_uid != _USER:  # another user's entry: a checksum anyone can write proves nothing
             return None
         if len(data) < _CHECK or digest(data[_CHECK:]) != data[:_CHECK]:
             return None
@@ -325,9 +329,10 @@ def _contents_digest(store: Store, files: Sequence[str], names: Sequence[str]) -
     for name in files:
         try:
             found = os.stat(name)
-            stats.append((name, found.st_size, found.st_mtime_ns, found.st_ino))
+            # the change time too: bytes rewritten in place with the size and times kept
+            stats.append((name, found.st_size, found.st_mtime_ns, found.st_ctime_ns, found.st_ino))
         except OSError:
-            stats.append((name, -1, -1, -1))
+            stats.append((name, -1, -1, -1, -1))
     memo_key = marshal.dumps(stats)
     known = store.get(IDENTITY, memo_key)
     if known is not None and len(known) == 16:
