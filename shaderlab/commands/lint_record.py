@@ -46,11 +46,12 @@ except ImportError:  # pragma: no cover - an interpreter built without it
 if TYPE_CHECKING:
     from shaderlab.lint.sources import Sources
 
-RECORD_FORMAT = 1  # bumped whenever a record's layout or its key's derivation changes
+RECORD_FORMAT = 2  # bumped whenever a record's layout or its key's derivation changes
 NAMESPACE = "runs"
 RACY_SECONDS = 2.0  # above the step of common file systems' clocks (FAT's is 2 s)
 _CHECK = 16
 _DAY = 24 * 3600
+_USER = os.geteuid() if hasattr(os, "geteuid") else 0  # whose records and entries are read
 # shaderlab.compile.cache's names (tests/test_lint_record.py holds them equal)
 NO_CACHE_VAR = "SHADERLAB_NO_CACHE"
 CACHE_DIR_VAR = "SHADERLAB_CACHE_DIR"
@@ -61,8 +62,9 @@ _ENVIRONMENT = ("PATH", "LD_LIBRARY_PATH", "PYTHONPATH", "PYTHONHOME")
 _VALUED = ("--format",)  # the options a record's run may have, with a value
 _FLAGS = ("--strict", "--verbose", "-v")  # and without
 
-Stat = tuple[int, int, int, int, int, int]
-Item = tuple[Any, ...]  # one input: (kind, path, stat or mode[, content or names digest])
+Stat = tuple[int, int, int, int, int, int, str]  # os.stat's, and the real path
+Item = tuple[Any, ...]  # one input: (kind, path, stat or presence[, content or names digest])
+_LENGTHS = {"f": 4, "d": 4, "s": 3, "e": 3}  # an item's length, by its kind
 
 
 Replay = tuple[int, str, str]  # the exit status, standard output, standard error
@@ -153,9 +155,10 @@ def record(run: Run, sources: Sources, started: float, code: int, out: str, err:
         return False  # a cache-dir from the configuration: a later run would not find it
     limit = int((started - RACY_SECONDS) * 1e9)
     inputs: list[Item] = []
+    resolved: dict[str, str] = {}
     for kind, names in (("f", sources.files), ("d", sources.folders), ("s", sources.code)):
         for name in names:
-            found = _stat(name)
+            found = _stat(name, resolved)
             if found is not None and found[3] >= limit:
                 return False  # changed during the run, or too recently to trust its stat
             if kind == "s":
@@ -164,10 +167,10 @@ def record(run: Run, sources: Sources, started: float, code: int, out: str, err:
                 inputs.append((kind, name, found))
                 continue
             state = _state(kind, name)
-            if _stat(name) != found:
+            if _stat(name, resolved) != found:
                 return False  # changed while it was read
             inputs.append((kind, name, found, state))
-    inputs.extend(("e", name, _mode(name)) for name in sources.exists)
+    inputs.extend(("e", name, _presence(name, resolved)) for name in sources.exists)
     try:
         return _write(_record_path(run), marshal.dumps((tuple(inputs), out, err, code)))
     finally:
@@ -175,41 +178,64 @@ def record(run: Run, sources: Sources, started: float, code: int, out: str, err:
 
 
 def _check(inputs: tuple[Item, ...]) -> tuple[Item, ...] | None:
-    """``inputs`` with the stats seen now, when every one holds what it held; None otherwise."""
+    """``inputs`` with the stats seen now, when every one holds what it held; None otherwise
+    (also for inputs that are not a record's)."""
+    if type(inputs) is not tuple:
+        return None
     fresh: list[Item] | None = None
     limit = time.time_ns() - int(RACY_SECONDS * 1e9)
+    resolved: dict[str, str] = {}
     for index, item in enumerate(inputs):
-        kind, name = item[0], str(item[1])
+        if type(item) is not tuple or not item or len(item) != _LENGTHS.get(item[0], -1) or \
+                type(item[1]) is not str:
+            return None
+        kind, name = item[0], item[1]
         if kind == "e":
-            if _mode(name) != item[2]:
+            if _presence(name, resolved) != item[2]:
                 return None
             continue
-        found = _stat(name)
+        found = _stat(name, resolved)
         if found == item[2]:
             continue
-        if kind == "s" or found is None or _state(str(kind), name) != item[3]:
-            return None
-        if _stat(name) != found or found[3] >= limit:
+        if kind == "s" or found is None or type(item[3]) is not bytes or \
+                (item[2] is not None and found[6] != item[2][6]) or _state(kind, name) != item[3]:
+            return None  # changed, or reached through other links (an #include looks there)
+        if _stat(name, resolved) != found or found[3] >= limit:
             continue  # the same content, but a stat not to trust yet: read again next time
         fresh = list(inputs) if fresh is None else fresh
         fresh[index] = (kind, name, found, item[3])
     return inputs if fresh is None else tuple(fresh)
 
 
-def _stat(name: str) -> Stat | None:
+def _stat(name: str, resolved: dict[str, str] | None = None) -> Stat | None:
+    """What os.stat says of ``name``, and the real path it stands for (a symlink retargeted to
+    the same bytes in another folder changes where its #include files are found)."""
     try:
         found = os.stat(name)
+        real = _real(name, {} if resolved is None else resolved)
     except (OSError, ValueError):
         return None
     return (found.st_mode, found.st_size, found.st_mtime_ns, found.st_ctime_ns, found.st_ino,
-            found.st_dev)
+            found.st_dev, real)
 
 
-def _mode(name: str) -> int | None:
+def _presence(name: str, resolved: dict[str, str]) -> tuple[int, str] | None:
+    """Whether ``name`` exists: its mode and its real path (a glslangValidator on PATH that is a
+    symlink moved to another build), or None."""
     try:
-        return os.stat(name).st_mode
+        return os.stat(name).st_mode, _real(name, resolved)
     except (OSError, ValueError):
         return None
+
+
+def _real(name: str, resolved: dict[str, str]) -> str:
+    """os.path.realpath(name), each folder resolved once a run."""
+    folder, base = os.path.split(name)
+    real = resolved.get(folder)
+    if real is None:
+        real = resolved[folder] = os.path.realpath(folder)
+    joined = os.path.join(real, base)
+    return os.path.realpath(joined) if os.path.islink(joined) else joined
 
 
 def _state(kind: str, name: str) -> bytes:
@@ -274,8 +300,11 @@ def _read(path: str) -> bytes | None:
     try:
         with open(path, "rb") as handle:
             data = handle.read()
-            touched = os.fstat(handle.fileno()).st_mtime
+            seen = os.fstat(handle.fileno())
     except OSError:
+        return None
+    touched = seen.st_mtime
+    if seen.st_uid != _USER:  # planted by another user: their checksum proves nothing
         return None
     if len(data) < _CHECK or _digest(data[_CHECK:]) != data[:_CHECK]:
         return None
