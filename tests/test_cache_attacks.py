@@ -523,3 +523,25 @@ def test_check_an_entry_planted_by_another_user(spec: Path) -> None:
         entry.write_bytes(planted)
         os.chown(entry, 65534, 65534)
     assert checked(spec.parent, "checked/one.yaml") == after
+
+
+def test_an_include_edited_while_its_file_is_linted(project: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The include changes after the key is made and before glslang reads it: the findings of
+    the new text must not be filed under the old text's key."""
+    import shaderlab.lint.cache as lint_cache
+
+    monkeypatch.setenv("SHADERLAB_CACHE_DIR", str(project / "cache"))
+    monkeypatch.delenv("SHADERLAB_NO_CACHE", raising=False)
+    common, shader = project / "a" / "common.glsl", str(project / "a" / "lit.frag")
+    real = lint_cache.lint_planned
+
+    def edited_meanwhile(*args: object, **kwargs: object) -> object:
+        common.write_text(BAD_COMMON)
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(lint_cache, "lint_planned", edited_meanwhile)
+    assert [d.code for d in lint_cache.lint_cached([shader]).result.diagnostics] == ["GL003", "GL001"]
+    monkeypatch.setattr(lint_cache, "lint_planned", real)
+    common.write_text(GOOD_COMMON)  # the text the key was made with, back
+    assert lint_cache.lint_cached([shader]).result.diagnostics == \
+        lint_cache.lint_cached([shader], cache=False).result.diagnostics == []

@@ -122,7 +122,7 @@ def _lint_with(store: Store, paths: Sequence[str], stage: Stage | None,
         else:
             found.extend(hit)
     if missed:
-        found.extend(_lint_missed(store, read.files, missed, plan, compiler, read.configs))
+        found.extend(_lint_missed(store, read.files, missed, plan, compiler, read.configs, keys))
         if not has_catalog:
             store.put(NAMESPACE, catalog_key, _encode_catalog(catalog()))
         store.prune(NAMESPACE)
@@ -137,9 +137,11 @@ def _lint_with(store: Store, paths: Sequence[str], stage: Stage | None,
 
 
 def _lint_missed(store: Store, files: Sequence[ShaderFile], missed: Sequence[tuple[ShaderFile, bytes | None]],
-                 plan: Plan, compiler: Compiler, configs: dict[Path, Config]) -> list[Diagnostic]:
+                 plan: Plan, compiler: Compiler, configs: dict[Path, Config],
+                 keys: _Keys) -> list[Diagnostic]:
     """The findings of the files that missed, linked as ``plan`` links them (with the partners
-    their programs hold, whether they hit or not); their entries written."""
+    their programs hold, whether they hit or not); their entries written when neither the files
+    nor what their #include lines may name changed while they were linted."""
     asked = [file for file, _ in missed]
     wanted = {id(f) for f in asked}
     singles = [f for f in plan.singles if id(f) in wanted]
@@ -149,7 +151,7 @@ def _lint_missed(store: Store, files: Sequence[ShaderFile], missed: Sequence[tup
                          programs=programs)
     with glslang_soon(compiler, part.files):
         found = lint_planned(asked, part, compiler, None, configs, False, selecting=files)
-    if _unchanged(part.files):
+    if _unchanged(part.files) and keys.includes_unchanged():
         by_path: dict[str, list[Diagnostic]] = {str(f.path): [] for f in asked}
         for diagnostic in found:
             by_path[diagnostic.path].append(diagnostic)
@@ -191,8 +193,16 @@ class _Keys:
         self.configs = configs
         self.members: dict[tuple[int, tuple[str, ...]], bytes | None] = {}
         self.shown: dict[int, str] = {}  # a configuration's repr, by its id
-        self.included: dict[str, None] = {}  # every file an #include may name, present or not
+        # every file an #include may name, present or not, and what it held when keyed
+        self.included: dict[str, str] = {}
         self.uncertain = False  # an #include whose file cannot be told
+        self.moved = False  # an #include's file that changed between two keys
+
+    def includes_unchanged(self) -> bool:
+        """Every file an #include may name holds what it held when the keys were made (an edit
+        during the lint would file the new text's findings under the old text's key)."""
+        return not self.moved and all(_file_state(name) == state
+                                      for name, state in self.included.items())
 
     def key(self, file: ShaderFile, programs: Sequence[Sequence[ShaderFile]]) -> bytes | None:
         folders = tuple(dict.fromkeys(str(folder) for f in [file, *(m for p in programs for m in p)]
@@ -216,7 +226,9 @@ class _Keys:
             if includes is None:
                 self.uncertain = True
             else:
-                self.included.update((os.path.abspath(name), None) for name, _ in includes)
+                for name, state in includes:
+                    known = self.included.setdefault(os.path.abspath(name), state)
+                    self.moved = self.moved or known != state
             self.members[memo] = None if includes is None else digest(repr((
                 str(file.path), os.path.abspath(file.path), file.stage.value, shown,
                 includes)).encode() + b"\0" + text)
@@ -249,11 +261,9 @@ def _includes(text: str, search: tuple[str, ...], folders: tuple[str, ...],
             budget[0] -= 1
             if budget[0] < 0:
                 return False
-            try:
-                with open(candidate, "rb") as handle:
-                    data = handle.read()
-            except OSError as error:
-                state.append((candidate, f"absent {error.errno}"))
+            data = _read_include(candidate)
+            if isinstance(data, str):
+                state.append((candidate, data))
                 continue
             state.append((candidate, digest(data).hex()))
             inner = data.decode("utf-8", "replace")
@@ -261,6 +271,20 @@ def _includes(text: str, search: tuple[str, ...], folders: tuple[str, ...],
             if not _includes(inner, within, folders, state, budget, depth + 1):
                 return False
     return True
+
+
+def _read_include(candidate: str) -> bytes | str:
+    """A candidate's bytes, or what stands there instead (``absent ERRNO``)."""
+    try:
+        with open(candidate, "rb") as handle:
+            return handle.read()
+    except OSError as error:
+        return f"absent {error.errno}"
+
+
+def _file_state(candidate: str) -> str:
+    data = _read_include(candidate)
+    return data if isinstance(data, str) else digest(data).hex()
 
 
 def _encode(findings: Sequence[Diagnostic]) -> bytes:
