@@ -211,8 +211,11 @@ def _stat(name: str, resolved: dict[str, str] | None = None) -> Stat | None:
     """What os.stat says of ``name``, and the real path it stands for (a symlink retargeted to
     the same bytes in another folder changes where its #include files are found)."""
     try:
-        found = os.stat(name)
-        real = _real(name, {} if resolved is None else resolved)
+        found = os.lstat(name)  # one call for a file that is no link, as os.stat
+        if stat.S_ISLNK(found.st_mode):
+            found, real = os.stat(name), os.path.realpath(name)
+        else:
+            real = _real(name, {} if resolved is None else resolved)
     except (OSError, ValueError):
         return None
     return (found.st_mode, found.st_size, found.st_mtime_ns, found.st_ctime_ns, found.st_ino,
@@ -222,20 +225,39 @@ def _stat(name: str, resolved: dict[str, str] | None = None) -> Stat | None:
 def _presence(name: str, resolved: dict[str, str]) -> tuple[int, str] | None:
     """Whether ``name`` exists: its mode and its real path (a glslangValidator on PATH that is a
     symlink moved to another build), or None."""
-    try:
-        return os.stat(name).st_mode, _real(name, resolved)
-    except (OSError, ValueError):
-        return None
+    found = _stat(name, resolved)
+    return None if found is None else (found[0], found[6])
 
 
 def _real(name: str, resolved: dict[str, str]) -> str:
-    """os.path.realpath(name), each folder resolved once a run."""
-    folder, base = os.path.split(name)
+    """The real path of ``name``, itself no symlink: its folder's, each folder resolved once
+    from the one above it (an lstat per folder of the run, where os.path.realpath would take
+    one per part of every path)."""
+    cut = name.rfind(os.sep)
+    if cut < 0:
+        return os.path.realpath(name)
+    folder = name[:cut] or os.sep
+    real = _real_folder(folder, resolved)
+    return name if real == folder else _joined(real, name[cut + 1:])
+
+
+def _real_folder(folder: str, resolved: dict[str, str]) -> str:
     real = resolved.get(folder)
     if real is None:
-        real = resolved[folder] = os.path.realpath(folder)
-    joined = os.path.join(real, base)
-    return os.path.realpath(joined) if os.path.islink(joined) else joined
+        above, _, base = folder.rpartition(os.sep)
+        if not base:
+            real = folder  # the root
+        elif not os.path.isabs(folder) or os.path.normpath(folder) != folder:
+            real = os.path.realpath(folder)
+        else:
+            joined = _joined(_real_folder(above or os.sep, resolved), base)
+            real = os.path.realpath(joined) if os.path.islink(joined) else joined
+        resolved[folder] = real
+    return real
+
+
+def _joined(folder: str, name: str) -> str:  # os.path.join's result, at a tenth of its cost
+    return folder + name if folder.endswith(os.sep) else folder + os.sep + name
 
 
 def _state(kind: str, name: str) -> bytes:
