@@ -6,9 +6,10 @@ of shaderlab.compile.cache's store): its standard output, its standard error and
 and every input shaderlab.lint.sources names, each with what ``os.stat`` said of it. A later run
 with the same arguments, working folder, environment and Python finds the record before it
 imports anything but the standard library and checks each input, as ruff does: by its stat first
-(mode, size, modification and change times in ns, inode, device); one whose stat changed (a
-``touch``, a fresh checkout) is read again and compared by content (a file's BLAKE2b, a folder's
-names), and the record is rewritten with the new stat. Any other change, or a record that does
+(mode, size, modification and change times in ns, inode, device, and the real path it stands
+for); one whose stat changed (a ``touch``, a fresh checkout) is read again and compared by content
+(a file's BLAKE2b, a folder's names), and the record is rewritten with the new stat. A real path
+that changed (a symlink retargeted: its #include files are found elsewhere) is a full run. Any other change, or a record that does
 not read as one, falls back to the full run, whose per-file entries still spare the unchanged
 files a compile.
 
@@ -23,7 +24,8 @@ set in ``[tool.shaderlab]`` (``cache-dir``: finding it needs the configuration) 
 is off (``--no-cache``, SHADERLAB_NO_CACHE, ``cache = false``) runs in full.
 
 Standard library only: this module decides before the command's modules load. It reads and
-writes the store's entry layout (a 16-byte BLAKE2b of the payload, then the payload) and finds
+writes the store's entry layout (a 16-byte BLAKE2b of the payload, then the payload; marshal
+data, and only a record this user owns: anyone can compute the checksum) and finds
 the cache folder as shaderlab.compile.cache does, without importing that package.
 """
 from __future__ import annotations

@@ -6,7 +6,8 @@ cache folder (``$XDG_CACHE_HOME/shaderlab``, ``~/.cache/shaderlab``). A folder m
 ``.gitignore`` of ``*`` and a ``CACHEDIR.TAG``, as ruff's does.
 
 An entry is ``root/NAMESPACE/DIGEST``, DIGEST the BLAKE2b of the key; its bytes start with a
-checksum of what follows, so a truncated or garbled entry reads as a miss (and is written again).
+checksum of what follows, so a truncated or garbled entry reads as a miss (and is written again);
+an entry another user owns is a miss too (anyone can compute the checksum).
 Writes go to a temporary file that ``os.replace`` puts in place: concurrent runs writing the same
 entry leave one whole entry. A folder that cannot be made or written never fails the caller: the
 first failure is kept in ``warning`` (one line for the user) and later writes are skipped.
@@ -16,8 +17,9 @@ namespace, by a run that writes; a hit older than a day refreshes its entry's ti
 
 The keys' parts that say what code computed a result: ``code_identity`` (shaderlab's version, the
 Python that runs it and the content of the package's files) and ``glslang_identity`` (the content
-of the glslang binary and libraries). Both hash file contents once per set of file times and
-sizes: the digest is itself kept in the store, keyed by those (a CI that installs afresh each run,
+of the glslang binary and libraries). Both hash file contents once per set of file sizes, times
+(the change time included: bytes rewritten in place with the modification time put back) and
+inodes: the digest is itself kept in the store, keyed by those (a CI that installs afresh each run,
 new times but the same files, still finds its entries).
 """
 from __future__ import annotations
