@@ -6,9 +6,10 @@ of shaderlab.compile.cache's store): its standard output, its standard error and
 and every input shaderlab.lint.sources names, each with what ``os.stat`` said of it. A later run
 with the same arguments, working folder, environment and Python finds the record before it
 imports anything but the standard library and checks each input, as ruff does: by its stat first
-(mode, size, modification and change times in ns, inode, device); one whose stat changed (a
-``touch``, a fresh checkout) is read again and compared by content (a file's BLAKE2b, a folder's
-names), and the record is rewritten with the new stat. Any other change, or a record that does
+(mode, size, modification and change times in ns, inode, device, and the real path it stands
+for); one whose stat changed (a ``touch``, a fresh checkout) is read again and compared by content
+(a file's BLAKE2b, a folder's names), and the record is rewritten with the new stat. A real path
+that changed (a symlink retargeted: its #include files are found elsewhere) is a full run. Any other change, or a record that does
 not read as one, falls back to the full run, whose per-file entries still spare the unchanged
 files a compile.
 
@@ -23,7 +24,8 @@ set in ``[tool.shaderlab]`` (``cache-dir``: finding it needs the configuration) 
 is off (``--no-cache``, SHADERLAB_NO_CACHE, ``cache = false``) runs in full.
 
 Standard library only: this module decides before the command's modules load. It reads and
-writes the store's entry layout (a 16-byte BLAKE2b of the payload, then the payload) and finds
+writes the store's entry layout (a 16-byte BLAKE2b of the payload, then the payload; marshal
+data, and only a record this user owns: anyone can compute the checksum) and finds
 the cache folder as shaderlab.compile.cache does, without importing that package.
 """
 from __future__ import annotations
@@ -46,11 +48,12 @@ except ImportError:  # pragma: no cover - an interpreter built without it
 if TYPE_CHECKING:
     from shaderlab.lint.sources import Sources
 
-RECORD_FORMAT = 1  # bumped whenever a record's layout or its key's derivation changes
+RECORD_FORMAT = 2  # bumped whenever a record's layout or its key's derivation changes
 NAMESPACE = "runs"
 RACY_SECONDS = 2.0  # above the step of common file systems' clocks (FAT's is 2 s)
 _CHECK = 16
 _DAY = 24 * 3600
+_USER = os.geteuid() if hasattr(os, "geteuid") else 0  # whose records and entries are read
 # shaderlab.compile.cache's names (tests/test_lint_record.py holds them equal)
 NO_CACHE_VAR = "SHADERLAB_NO_CACHE"
 CACHE_DIR_VAR = "SHADERLAB_CACHE_DIR"
@@ -61,8 +64,9 @@ _ENVIRONMENT = ("PATH", "LD_LIBRARY_PATH", "PYTHONPATH", "PYTHONHOME")
 _VALUED = ("--format",)  # the options a record's run may have, with a value
 _FLAGS = ("--strict", "--verbose", "-v")  # and without
 
-Stat = tuple[int, int, int, int, int, int]
-Item = tuple[Any, ...]  # one input: (kind, path, stat or mode[, content or names digest])
+Stat = tuple[int, int, int, int, int, int, str]  # os.stat's, and the real path
+Item = tuple[Any, ...]  # one input: (kind, path, stat or presence[, content or names digest])
+_LENGTHS = {"f": 4, "d": 4, "s": 3, "e": 3}  # an item's length, by its kind
 
 
 Replay = tuple[int, str, str]  # the exit status, standard output, standard error
@@ -153,9 +157,10 @@ def record(run: Run, sources: Sources, started: float, code: int, out: str, err:
         return False  # a cache-dir from the configuration: a later run would not find it
     limit = int((started - RACY_SECONDS) * 1e9)
     inputs: list[Item] = []
+    resolved: dict[str, str] = {}
     for kind, names in (("f", sources.files), ("d", sources.folders), ("s", sources.code)):
         for name in names:
-            found = _stat(name)
+            found = _stat(name, resolved)
             if found is not None and found[3] >= limit:
                 return False  # changed during the run, or too recently to trust its stat
             if kind == "s":
@@ -164,10 +169,10 @@ def record(run: Run, sources: Sources, started: float, code: int, out: str, err:
                 inputs.append((kind, name, found))
                 continue
             state = _state(kind, name)
-            if _stat(name) != found:
+            if _stat(name, resolved) != found:
                 return False  # changed while it was read
             inputs.append((kind, name, found, state))
-    inputs.extend(("e", name, _mode(name)) for name in sources.exists)
+    inputs.extend(("e", name, _presence(name, resolved)) for name in sources.exists)
     try:
         return _write(_record_path(run), marshal.dumps((tuple(inputs), out, err, code)))
     finally:
@@ -175,41 +180,86 @@ def record(run: Run, sources: Sources, started: float, code: int, out: str, err:
 
 
 def _check(inputs: tuple[Item, ...]) -> tuple[Item, ...] | None:
-    """``inputs`` with the stats seen now, when every one holds what it held; None otherwise."""
+    """``inputs`` with the stats seen now, when every one holds what it held; None otherwise
+    (also for inputs that are not a record's)."""
+    if type(inputs) is not tuple:
+        return None
     fresh: list[Item] | None = None
     limit = time.time_ns() - int(RACY_SECONDS * 1e9)
+    resolved: dict[str, str] = {}
     for index, item in enumerate(inputs):
-        kind, name = item[0], str(item[1])
+        if type(item) is not tuple or not item or len(item) != _LENGTHS.get(item[0], -1) or \
+                type(item[1]) is not str:
+            return None
+        kind, name = item[0], item[1]
         if kind == "e":
-            if _mode(name) != item[2]:
+            if _presence(name, resolved) != item[2]:
                 return None
             continue
-        found = _stat(name)
+        found = _stat(name, resolved)
         if found == item[2]:
             continue
-        if kind == "s" or found is None or _state(str(kind), name) != item[3]:
-            return None
-        if _stat(name) != found or found[3] >= limit:
+        if kind == "s" or found is None or type(item[3]) is not bytes or \
+                (item[2] is not None and found[6] != item[2][6]) or _state(kind, name) != item[3]:
+            return None  # changed, or reached through other links (an #include looks there)
+        if _stat(name, resolved) != found or found[3] >= limit:
             continue  # the same content, but a stat not to trust yet: read again next time
         fresh = list(inputs) if fresh is None else fresh
         fresh[index] = (kind, name, found, item[3])
     return inputs if fresh is None else tuple(fresh)
 
 
-def _stat(name: str) -> Stat | None:
+def _stat(name: str, resolved: dict[str, str] | None = None) -> Stat | None:
+    """What os.stat says of ``name``, and the real path it stands for (a symlink retargeted to
+    the same bytes in another folder changes where its #include files are found)."""
     try:
-        found = os.stat(name)
+        found = os.lstat(name)  # one call for a file that is no link, as os.stat
+        if stat.S_ISLNK(found.st_mode):
+            found, real = os.stat(name), os.path.realpath(name)
+        else:
+            real = _real(name, {} if resolved is None else resolved)
     except (OSError, ValueError):
         return None
     return (found.st_mode, found.st_size, found.st_mtime_ns, found.st_ctime_ns, found.st_ino,
-            found.st_dev)
+            found.st_dev, real)
 
 
-def _mode(name: str) -> int | None:
-    try:
-        return os.stat(name).st_mode
-    except (OSError, ValueError):
-        return None
+def _presence(name: str, resolved: dict[str, str]) -> tuple[int, str] | None:
+    """Whether ``name`` exists: its mode and its real path (a glslangValidator on PATH that is a
+    symlink moved to another build), or None."""
+    found = _stat(name, resolved)
+    return None if found is None else (found[0], found[6])
+
+
+def _real(name: str, resolved: dict[str, str]) -> str:
+    """The real path of ``name``, itself no symlink: its folder's, each folder resolved once
+    from the one above it (an lstat per folder of the run, where os.path.realpath would take
+    one per part of every path)."""
+    cut = name.rfind(os.sep)
+    if cut < 0:
+        return os.path.realpath(name)
+    folder = name[:cut] or os.sep
+    real = _real_folder(folder, resolved)
+    return name if real == folder else _joined(real, name[cut + 1:])
+
+
+def _real_folder(folder: str, resolved: dict[str, str]) -> str:
+    real = resolved.get(folder)
+    if real is None:
+        above, _, base = folder.rpartition(os.sep)
+        if not base:
+            real = folder  # the root
+        elif not os.path.isabs(folder) or os.path.normpath(folder) != folder:
+            real = os.path.realpath(folder)
+        else:
+            joined = _joined(_real_folder(above or os.sep, resolved), base)
+            real = os.path.realpath(joined) if os.path.islink(joined) else joined
+        resolved[folder] = real
+    return real
+
+
+def _joined(folder: str, name: str) -> str:  # os.path.join's result, at a tenth of its cost
+    return folder + name if folder.endswith(os.sep) else folder + os.sep + name
 
 
 def _state(kind: str, name: str) -> bytes:
@@ -274,8 +324,11 @@ def _read(path: str) -> bytes | None:
     try:
         with open(path, "rb") as handle:
             data = handle.read()
-            touched = os.fstat(handle.fileno()).st_mtime
+            seen = os.fstat(handle.fileno())
     except OSError:
+        return None
+    touched = seen.st_mtime
+    if seen.st_uid != _USER:  # planted by another user: their checksum proves nothing
         return None
     if len(data) < _CHECK or _digest(data[_CHECK:]) != data[:_CHECK]:
         return None

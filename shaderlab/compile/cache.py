@@ -6,7 +6,8 @@ cache folder (``$XDG_CACHE_HOME/shaderlab``, ``~/.cache/shaderlab``). A folder m
 ``.gitignore`` of ``*`` and a ``CACHEDIR.TAG``, as ruff's does.
 
 An entry is ``root/NAMESPACE/DIGEST``, DIGEST the BLAKE2b of the key; its bytes start with a
-checksum of what follows, so a truncated or garbled entry reads as a miss (and is written again).
+checksum of what follows, so a truncated or garbled entry reads as a miss (and is written again);
+an entry another user owns is a miss too (anyone can compute the checksum).
 Writes go to a temporary file that ``os.replace`` puts in place: concurrent runs writing the same
 entry leave one whole entry. A folder that cannot be made or written never fails the caller: the
 first failure is kept in ``warning`` (one line for the user) and later writes are skipped.
@@ -16,8 +17,9 @@ namespace, by a run that writes; a hit older than a day refreshes its entry's ti
 
 The keys' parts that say what code computed a result: ``code_identity`` (shaderlab's version, the
 Python that runs it and the content of the package's files) and ``glslang_identity`` (the content
-of the glslang binary and libraries). Both hash file contents once per set of file times and
-sizes: the digest is itself kept in the store, keyed by those (a CI that installs afresh each run,
+of the glslang binary and libraries). Both hash file contents once per set of file sizes, times
+(the change time included: bytes rewritten in place with the modification time put back) and
+inodes: the digest is itself kept in the store, keyed by those (a CI that installs afresh each run,
 new times but the same files, still finds its entries).
 """
 from __future__ import annotations
@@ -52,6 +54,7 @@ _CHECK = 16  # bytes of BLAKE2b over an entry's payload, in front of it
 _PRUNED = ".pruned"  # in a namespace folder: its time is that of the last pruning
 _TEMPORARY = ".tmp"
 IDENTITY = "identity"  # the namespace of the identities' content digests
+_USER = os.geteuid() if hasattr(os, "geteuid") else 0  # only this user's entries are read
 
 
 def digest(data: bytes) -> bytes:
@@ -85,8 +88,11 @@ class Store:
         try:
             with os.fdopen(descriptor, "rb") as handle:
                 data = handle.read()
-                touched = os.fstat(handle.fileno()).st_mtime
+                seen = os.fstat(handle.fileno())
         except OSError:
+            return None
+        touched = seen.st_mtime
+        if seen.st_uid != _USER:  # another user's entry: a checksum anyone can write proves nothing
             return None
         if len(data) < _CHECK or digest(data[_CHECK:]) != data[:_CHECK]:
             return None
@@ -325,9 +331,10 @@ def _contents_digest(store: Store, files: Sequence[str], names: Sequence[str]) -
     for name in files:
         try:
             found = os.stat(name)
-            stats.append((name, found.st_size, found.st_mtime_ns, found.st_ino))
+            # the change time too: bytes rewritten in place with the size and times kept
+            stats.append((name, found.st_size, found.st_mtime_ns, found.st_ctime_ns, found.st_ino))
         except OSError:
-            stats.append((name, -1, -1, -1))
+            stats.append((name, -1, -1, -1, -1))
     memo_key = marshal.dumps(stats)
     known = store.get(IDENTITY, memo_key)
     if known is not None and len(known) == 16:
