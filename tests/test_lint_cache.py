@@ -11,6 +11,7 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import pytest
+from lint_project import BROKEN, COMMON, FORMATS, FRAGMENT, INCLUDING, VERTEX
 
 import shaderlab.lint.cache as lint_cache
 from shaderlab.cli import main
@@ -27,38 +28,6 @@ from shaderlab.compile.cache import (
 from shaderlab.compile.project import pyprojects_above
 from shaderlab.lint import config as lint_config
 from shaderlab.lint.files import ShaderFile
-
-VERTEX = """#version 330 core
-layout(location = 0) in vec3 position;
-out vec3 vNormal;
-out vec3 vExtra;
-void main() {
-    vNormal = position;
-    vExtra = position;
-    gl_Position = vec4(position, 1.0);
-}
-"""
-FRAGMENT = """#version 330 core
-in vec3 vNormal;
-in vec3 vColor;
-uniform float unused;
-out vec4 fragColor;
-void main() {
-    fragColor = vec4(normalize(vNormal) + vColor, 1.0);  // shaderlab: noqa SL402
-}
-"""
-BROKEN = """#version 330 core
-out vec4 c;
-void main() { c = vec4(lightColour, 1.0); }
-"""
-INCLUDING = """#version 330 core
-#extension GL_GOOGLE_include_directive : require
-#include "common.inc"
-out vec4 c;
-void main() { c = vec4(tint(), 1.0); }
-"""
-COMMON = "vec3 tint() { return vec3(1.0); }\n"
-FORMATS = ("text", "json", "sarif", "github", "junit")
 
 
 @pytest.fixture
