@@ -104,10 +104,11 @@ def test_driver_limits(found: list[tuple[str, int | None, int | None, str, str]]
 
 
 @pytest.mark.parametrize(("case", "plain", "driven"), [
-    # glslang accepts, the driver rejects for a reason of the code: the driver's verdict fails it.
-    ("SL801/bad_const_builtin_110.frag", 0, 1),
+    # glslang accepts, the driver rejects for a reason of the code: the driver's verdict fails it
+    # (and plain lint's SL513, a GLSL 1.10 const initialized by a built-in call).
+    ("SL801/bad_const_builtin_110.frag", 1, 1),
     # The same without #version: GLSL 1.10 for both compilers, the same verdict.
-    ("SL801/bad_no_version.vert", 0, 1),
+    ("SL801/bad_no_version.vert", 1, 1),
     # Without #version and speaking ES: glslang reads ES 1.00, the driver 1.10, so a warning.
     ("SL801/bad_no_version_es.vert", 0, 0),
     # The driver rejects for its own limits (an extension, a profile): glslang's acceptance wins.
@@ -158,8 +159,11 @@ UBO_130_BLOCK = UBO_130 + "layout(std140) uniform Params { float k; };\nout vec4
     (UBO_130_BLOCK + "void main() { color = vec4(k); }\n", 1, 0),
     # The same gap, but the driver rejects the file too: glslang's error stands.
     (UBO_130_BLOCK + "void main() { color = vec4(k) + ; }\n", 1, 1),
-    # inverse() is GLSL 1.40; glslang declares it from 1.50.
-    ("#version 140\nuniform mat3 m;\nout vec4 color;\nvoid main() { color = vec4(inverse(m)[0], 1.0); }\n", 1, 0),
+    # inverse() is GLSL 1.40; glslang declares it from 1.50. Plain lint shows it from the code
+    # alone (shaderlab.lint.spec_allows): a mat3 argument.
+    ("#version 140\nuniform mat3 m;\nout vec4 color;\nvoid main() { color = vec4(inverse(m)[0], 1.0); }\n", 0, 0),
+    ("#version 140\nuniform mat3 m;\nout vec4 color;\nvoid main() { color = vec4(inverse(m)[0], 1.0) + ; }\n",
+     1, 1),
     # determinant() is GLSL 1.50: glslang is right, and Mesa's acceptance does not overrule it.
     ("#version 140\nuniform mat3 m;\nout vec4 color;\nvoid main() { color = vec4(determinant(m)); }\n", 1, 1),
 ])

@@ -46,6 +46,8 @@ def lint_part(
     if extras.driver is not None:  # --driver: a rejection for glslang's own limit decides nothing
         glslang = [d for path, found in _by_path(glslang).items()
                    for d in yield_glslang_limits(found, extras.driver.get(path), _text(by_path, path))]
+    else:  # plain: an error the file itself shows glslang wrong on is a warning
+        glslang = _spec_allowed(compiler, glslang, singles, programs, options)
     found: list[Diagnostic] = []
     for context in _contexts(singles, programs, compiled, extras):
         too_deep: list[str] = []
@@ -74,6 +76,21 @@ def _check_shaders(compiler: Compiler, singles: Sequence[ShaderFile], programs: 
     ordered = {f.path: list(remembered[f.path]) if f.path in remembered else compiled.pop(f.path, [])
                for f in singles}
     return {**ordered, **compiled}
+
+
+def _spec_allowed(compiler: Compiler, glslang: list[Diagnostic], singles: Sequence[ShaderFile],
+                  programs: Sequence[Sequence[ShaderFile]], options: Mapping[Path, Sequence[str]]) -> list[Diagnostic]:
+    """shaderlab.lint.spec_allows.correct over the files compiled alone that glslang rejected."""
+    linked = {f.path for program in programs for f in program}
+    alone = {str(f.path): f for f in singles if f.path not in linked}
+    found = _by_path(glslang)
+    if not any(d.severity is Severity.ERROR for path in alone.keys() & found.keys() for d in found[path]):
+        return glslang
+    from shaderlab.lint.spec_allows import correct
+
+    return [d for path, diagnostics in found.items()
+            for d in (correct(compiler, alone[path], diagnostics, options.get(alone[path].path, ()))
+                      if path in alone else diagnostics)]
 
 
 def _text(by_path: Mapping[Path, ShaderFile], path: str) -> str:

@@ -9,6 +9,7 @@ SL301-SL305    dead interface
 SL306          completeness (a stage file without main)
 SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
 SL511          fragment outputs (GLSL errors glslang 13.1.1 misses)
+SL512-SL513    GLSL 1.10/1.20 errors glslang 13.1.1 misses (centroid, const initializers)
 SL611-SL612    interface array sizes GLSL 1.50 fixes at compile time
 SL613          deprecated storage on an interface block member
 SL801-SL803    the GL driver as a second compiler (``lint --driver``)
@@ -28,6 +29,7 @@ from shaderlab.lint.rules import (
     fragment_outputs,
     interface_arrays,
     lighting,
+    old_versions,
     portability,
 )
 from shaderlab.lint.rules.base import INTERFACE_RULES, Rule
@@ -47,7 +49,7 @@ def _registry(rules: Iterable[Rule]) -> dict[str, Rule]:
 RULES: dict[str, Rule] = _registry([
     *INTERFACE_RULES, *dead_interface.RULES, *cross_stage.RULES, *driver.RULES, *lighting.RULES,
     *portability.RULES, *completeness.RULES, *fragment_outputs.RULES, *interface_arrays.RULES,
-    *block_members.RULES,
+    *block_members.RULES, *old_versions.RULES,
 ])
 
 __all__ = ["RULES", "Rule"]
