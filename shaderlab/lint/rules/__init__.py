@@ -10,8 +10,10 @@ SL306          completeness (a stage file without main)
 SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
 SL511          fragment outputs (GLSL errors glslang 13.1.1 misses)
 SL512-SL513    GLSL 1.10/1.20 errors glslang 13.1.1 misses (centroid, const initializers)
+SL514          an #extension after code (GLSL 1.10-1.50)
 SL611-SL612    interface array sizes GLSL 1.50 fixes at compile time
 SL613          deprecated storage on an interface block member
+SL614          gl_FragColor or gl_FragData with a declared fragment output (GLSL 1.30-1.50)
 SL801-SL803    the GL driver as a second compiler (``lint --driver``)
 SL900          unused suppression (shaderlab.lint.noqa)
 =============  ==========================================================
@@ -28,9 +30,11 @@ from shaderlab.lint.rules import (
     driver,
     fragment_outputs,
     interface_arrays,
+    late_extension,
     lighting,
     old_versions,
     portability,
+    user_outputs,
 )
 from shaderlab.lint.rules.base import INTERFACE_RULES, Rule
 
@@ -49,7 +53,7 @@ def _registry(rules: Iterable[Rule]) -> dict[str, Rule]:
 RULES: dict[str, Rule] = _registry([
     *INTERFACE_RULES, *dead_interface.RULES, *cross_stage.RULES, *driver.RULES, *lighting.RULES,
     *portability.RULES, *completeness.RULES, *fragment_outputs.RULES, *interface_arrays.RULES,
-    *block_members.RULES, *old_versions.RULES,
+    *block_members.RULES, *old_versions.RULES, *late_extension.RULES, *user_outputs.RULES,
 ])
 
 __all__ = ["RULES", "Rule"]

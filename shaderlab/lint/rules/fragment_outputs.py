@@ -47,13 +47,13 @@ class FragColorAndFragData(AstRule):
         names = set().union(*(written(context.ast, f) for f in functions))
         if FRAG_COLOR not in names or FRAG_DATA not in names:
             return []
-        line = _first_write(functions, FRAG_DATA)
+        line = first_write(functions, FRAG_DATA)
         return [self.diagnostic(context, line, "this shader assigns both gl_FragColor and gl_FragData: "
                                 "GLSL allows one or the other (section 7.2); write gl_FragData[0] "
                                 "instead of gl_FragColor", FRAG_DATA)]
 
 
-def _first_write(functions: Iterable[Node], name: str) -> int | None:
+def first_write(functions: Iterable[Node], name: str) -> int | None:
     """The first line assigning ``name`` (None when only a callee's out parameter does)."""
     lines = [node.line for function in functions for node in function.walk()
              if node.line is not None and node.op.endswith(("child to first child", "child into first child"))

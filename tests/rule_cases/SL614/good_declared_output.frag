@@ -1,0 +1,5 @@
+#version 130
+out vec4 color;
+void main() {
+    color = vec4(1.0);
+}
