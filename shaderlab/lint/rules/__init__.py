@@ -9,8 +9,8 @@ SL301-SL305    dead interface
 SL306          completeness (a stage file without main)
 SL401-SL405    lighting (data flow: shaderlab.lint.rules.flow)
 SL511          fragment outputs (GLSL errors glslang 13.1.1 misses)
-SL512-SL513    GLSL 1.10/1.20 errors glslang 13.1.1 misses (centroid, const initializers)
-SL514          an #extension after code (GLSL 1.10-1.50)
+SL512-SL515    GLSL 1.10/1.20 errors glslang 13.1.1 misses (centroid, const initializers,
+               #extension after code (also 1.30-1.50), ?: over arrays)
 SL611-SL612    interface array sizes GLSL 1.50 fixes at compile time
 SL613          deprecated storage on an interface block member
 SL614          gl_FragColor or gl_FragData with a declared fragment output (GLSL 1.30-1.50)

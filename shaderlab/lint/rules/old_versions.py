@@ -1,5 +1,5 @@
-"""Errors of GLSL 1.10 and 1.20 that glslang 13.1.1 accepts (SL512, SL513), read from the tokens
-of the branches the preprocessor takes.
+"""Errors of GLSL 1.10 and 1.20 that glslang 13.1.1 accepts (SL512, SL513, read from the tokens
+of the branches the preprocessor takes; SL515, from glslang's AST).
 
 - SL512: ``centroid`` qualifies only ``varying`` in GLSL 1.20 (section 4.3.6, and its grammar:
   ``CENTROID VARYING``, ``INVARIANT CENTROID VARYING``); 1.10 has no ``centroid``.
@@ -7,6 +7,8 @@ of the branches the preprocessor takes.
   for const declarations must be formed from literal values, other const variables (not
   including function call parameters), and expressions of these"; section 5.10 lists constructors
   but no function calls among constant expressions. GLSL 1.20 added built-in function calls.
+- SL515: ``?:`` over arrays in GLSL 1.10. Section 5.9: the second and third expressions "can be
+  of any type other than an array" (1.20 made arrays first-class and dropped the exception).
 """
 from __future__ import annotations
 
@@ -99,6 +101,37 @@ class ConstFromCall(AstRule):
         return found
 
 
+class TernaryOverArrays(AstRule):
+    code = "SL515"
+    name = "ternary-over-arrays-110"
+    severity = Severity.ERROR
+    summary = "a GLSL 1.10 ?: whose operands are arrays"
+    assumes = ("GLSL 1.10 section 5.9: the second and third expressions of ?: can be of any type other "
+               "than an array (a structure with array members is no array); GLSL 1.20 allows arrays. The "
+               "type is glslang's, from its AST. A file without #version is GLSL 1.10 unless it speaks ES")
+    precision = ("no finding on the 1453-file corpus nor on the valid files of the conformance suites "
+                 "(benchmarks/conformance.md)")
+    bad_example = ("#version 110\nuniform bool flag;\nuniform float a[2];\nuniform float b[2];\n"
+                   "void main() {\n    gl_FragColor = vec4((flag ? a : b)[1]);\n}\n")
+    good_example = ("#version 110\nuniform bool flag;\nuniform float a[2];\nuniform float b[2];\n"
+                    "void main() {\n    gl_FragColor = vec4(flag ? a[1] : b[1]);\n}\n")
+
+    def find(self, context: FileContext) -> Iterable[Diagnostic]:
+        assert context.ast is not None
+        if desktop_version(context) != 110:
+            return []
+        roots = (*context.ast.functions.values(), *context.ast.globals_init)
+        lines = sorted({node.line for root in roots for node in root.walk()
+                        if node.text == SELECT and ARRAY in node.type.split("{", 1)[0] and node.line is not None})
+        return [self.diagnostic(context, line, "?: over arrays: GLSL 1.10 allows any operand type but an "
+                                "array (section 5.9); select the elements instead (c ? a[i] : b[i])")
+                for line in lines]
+
+
+SELECT = "Test condition and select"  # glslang's ?: (an if statement's type is void)
+ARRAY = "-element array of"
+
+
 def _pairs(tokens: Sequence[Token]) -> Iterable[tuple[Token, str]]:
     for index, token in enumerate(tokens):
         yield token, tokens[index + 1].text if index + 1 < len(tokens) else ""
@@ -127,4 +160,4 @@ def _initializer_calls(tokens: Sequence[Token], start: int) -> Iterable[Token]:
             yield tokens[index]
 
 
-RULES = (CentroidWithoutVarying(), ConstFromCall())
+RULES = (CentroidWithoutVarying(), ConstFromCall(), TernaryOverArrays())
