@@ -28,10 +28,12 @@ CONSTRUCTORS = frozenset({"float", "int", "bool", "vec2", "vec3", "vec4", "ivec2
 
 
 def desktop_version(context: FileContext) -> int | None:
-    """The file's desktop GLSL version: its #version, or 110 without one unless it speaks ES."""
+    """The file's desktop GLSL version: its #version, or 110 without one unless it or a file of
+    a program it is in speaks ES (glslang then reads the whole program as ES 1.00)."""
     version = file_version(context)
     if version is None:
-        return None if speaks_es(context.file.text.encode()) else 110
+        files = [context.file, *(f for program in context.programs for f in program.values())]
+        return None if any(speaks_es(f.text.encode()) for f in files) else 110
     return None if version.is_es else version.number
 
 
