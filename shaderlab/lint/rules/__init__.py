@@ -14,6 +14,7 @@ SL512-SL515    GLSL 1.10/1.20 errors glslang 13.1.1 misses (centroid, const init
 SL611-SL612    interface array sizes GLSL 1.50 fixes at compile time
 SL613          deprecated storage on an interface block member
 SL614          gl_FragColor or gl_FragData with a declared fragment output (GLSL 1.30-1.50)
+SL615          a uniform block array indexed by a non-constant expression (GLSL 1.50)
 SL801-SL803    the GL driver as a second compiler (``lint --driver``)
 SL900          unused suppression (shaderlab.lint.noqa)
 =============  ==========================================================
@@ -23,6 +24,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from shaderlab.lint.rules import (
+    block_indexing,
     block_members,
     completeness,
     cross_stage,
@@ -54,6 +56,7 @@ RULES: dict[str, Rule] = _registry([
     *INTERFACE_RULES, *dead_interface.RULES, *cross_stage.RULES, *driver.RULES, *lighting.RULES,
     *portability.RULES, *completeness.RULES, *fragment_outputs.RULES, *interface_arrays.RULES,
     *block_members.RULES, *old_versions.RULES, *late_extension.RULES, *user_outputs.RULES,
+    *block_indexing.RULES,
 ])
 
 __all__ = ["RULES", "Rule"]
