@@ -219,16 +219,17 @@ def test_a_file_with_an_include_is_not_cached(
     assert not entries(cache)
 
 
-def test_a_warm_check_process_loads_no_glslang(tmp_path: Path) -> None:
+def test_a_warm_check_process_loads_no_glslang_nor_yaml(tmp_path: Path) -> None:
     (tmp_path / "one.frag").write_text(FRAGMENT)
     (tmp_path / "one.yaml").write_text(SPEC)
     program = ("import sys\nfrom shaderlab.cli import main\ncode = main(['check', sys.argv[1]])\n"
-               "print(code, 'shaderlab.compile.libglslang' in sys.modules, 'shaderlab.compile.process' in sys.modules)\n")
+               "print(code, 'shaderlab.compile.libglslang' in sys.modules, 'shaderlab.compile.process' in sys.modules,"
+               " 'yaml' in sys.modules)\n")
     env = {**os.environ, "SHADERLAB_CACHE_DIR": str(tmp_path / "cache"), "PYTHONPATH": str(ROOT)}
     env.pop("SHADERLAB_NO_CACHE", None)
     runs = [subprocess.run([sys.executable, "-c", program, str(tmp_path / "one.yaml")], env=env, cwd=tmp_path,
                            capture_output=True, text=True, timeout=120) for _ in range(2)]
-    assert [r.stdout.splitlines()[-1] for r in runs] == ["0 True False", "0 False False"]
+    assert [r.stdout.splitlines()[-1] for r in runs] == ["0 True False True", "0 False False False"]
     assert [r.stderr for r in runs] == ["", ""]
 
 

@@ -69,7 +69,7 @@ def check_spec(spec_path: Path, overrides: Mapping[Stage, Path] | None = None,
                options: CheckOptions = CheckOptions(), compiler: Compiler | None = None) -> SpecResult:
     """Check one spec. A bad spec raises SpecError; a failing shader is a FAILED result."""
     started = time.perf_counter()
-    spec = with_overrides(load_spec(spec_path), overrides or {})
+    spec = with_overrides(load_spec(spec_path, options.cache), overrides or {})
     result = _check(spec, options, compiler or find_compiler())
     return replace(result, seconds=time.perf_counter() - started)
 

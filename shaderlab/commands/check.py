@@ -106,8 +106,8 @@ def collect_specs(arguments: list[str]) -> tuple[list[Path], list[str]]:
 def _specs_in(folder: Path) -> tuple[list[Path], list[str]]:
     """The specs under ``folder``; a file that cannot be read is an error of its own (the other
     specs still run)."""
+    from shaderlab.spec.lines import MAX_SPEC_BYTES
     from shaderlab.spec.loader import looks_like_spec
-    from shaderlab.spec.yaml_lines import MAX_SPEC_BYTES
 
     found: list[Path] = []
     errors: list[str] = []

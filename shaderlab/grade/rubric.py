@@ -13,7 +13,8 @@ from typing import Any
 
 from shaderlab.errors import ConfigError, ShaderlabError, close_match_hint
 from shaderlab.glsl.stages import Stage, parse_stage_name
-from shaderlab.spec.yaml_lines import LineDict, LineList, load_yaml
+from shaderlab.spec.lines import LineDict, LineList
+from shaderlab.spec.yaml_lines import load_yaml
 
 TOP_KEYS = ("name", "timeout", "memory_limit", "parts")
 MIN_MEMORY_LIMIT = 64 << 20  # bytes: below this a part's child cannot even import what it runs

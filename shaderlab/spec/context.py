@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from shaderlab.errors import SpecError, close_match_hint
-from shaderlab.spec.yaml_lines import LineDict
+from shaderlab.spec.lines import LineDict
 
 
 class SpecContext:

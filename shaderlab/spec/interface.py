@@ -6,8 +6,8 @@ from shaderlab.errors import close_match_hint
 from shaderlab.glsl.stages import Stage
 from shaderlab.reference.contract import INTERPOLATIONS
 from shaderlab.spec.context import SpecContext
+from shaderlab.spec.lines import LineDict
 from shaderlab.spec.model import Case, ModelUse
-from shaderlab.spec.yaml_lines import LineDict
 
 # direction: both vectors normalized first (a student may normalize a varying the model leaves
 # raw); position and color: component by component (color is the default).

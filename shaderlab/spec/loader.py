@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -17,7 +17,9 @@ from shaderlab.spec.context import (
     string_list,
     whole_number,
 )
+from shaderlab.spec.document import load_document
 from shaderlab.spec.interface import parse_compare, parse_interpolation
+from shaderlab.spec.lines import LineDict, LineList
 from shaderlab.spec.model import (
     DEFAULT_PROBES,
     DEFAULT_SAMPLES,
@@ -36,7 +38,9 @@ from shaderlab.spec.values import (
     parse_cases,
     parse_values,
 )
-from shaderlab.spec.yaml_lines import LineDict, LineList, load_yaml
+
+if TYPE_CHECKING:
+    from shaderlab.compile.cache import Store
 
 TOP_KEYS = ("name", "description", "vertex", "fragment", "model", "options", "map", "outputs",
             "uniforms", "inputs", "cases", "samples", "seed", "tolerance", "ignore", "textures",
@@ -72,10 +76,12 @@ def looks_like_spec(text: str) -> bool:
     return "parts" not in keys and bool(keys & set(TOP_KEYS) - {"name", "description"})
 
 
-def load_spec(path: Path | str) -> Spec:
+def load_spec(path: Path | str, cache: Store | None = None) -> Spec:
+    """``cache``: a store that may hold the spec's parse (shaderlab.spec.document); the Spec and
+    every error are the same either way."""
     path = Path(path)
     ctx = SpecContext(path)
-    raw = load_yaml(path)
+    raw = load_document(path, cache)
     if not isinstance(raw, LineDict):
         raise ctx.error("a spec must be a YAML mapping (key: value lines)", 1,
                         "start with 'fragment: path/to/shader.frag' or 'vertex: ...'")

@@ -11,9 +11,9 @@ from shaderlab.errors import close_match_hint
 from shaderlab.glsl.stages import Stage
 from shaderlab.spec.context import SpecContext, check_keys, plain_mapping
 from shaderlab.spec.expressions import ExpressionError, is_plain_name, parse_expression
+from shaderlab.spec.lines import LineDict
 from shaderlab.spec.model import ModelUse
 from shaderlab.spec.values import number_array
-from shaderlab.spec.yaml_lines import LineDict
 
 MODEL_KEYS = ("name", "options", "map", "outputs")
 

@@ -13,9 +13,9 @@ from typing import Any
 
 from shaderlab.errors import SpecError, close_match_hint
 from shaderlab.glsl.stages import Stage
+from shaderlab.spec.lines import LineDict, LineList
 from shaderlab.spec.model import PropertySettings
 from shaderlab.spec.property_catalog import CATALOG, MEMBER_KEYS, ROLES
-from shaderlab.spec.yaml_lines import LineDict, LineList
 
 DEFAULT_EXAMPLES = 100
 DEFAULT_BATCH = 256

@@ -12,8 +12,8 @@ from shaderlab.errors import SpecError, close_match_hint
 from shaderlab.spec import domains as dom
 from shaderlab.spec.context import SpecContext, mapping_section
 from shaderlab.spec.expressions import ExpressionError, parse_expression
+from shaderlab.spec.lines import LineDict, LineList
 from shaderlab.spec.model import Case, Value
-from shaderlab.spec.yaml_lines import LineDict, LineList
 
 CASE_RESERVED = ("name", "expect")
 FLOAT32_MAX = float(np.finfo(np.float32).max)  # the GPU's float: a larger value reads as inf

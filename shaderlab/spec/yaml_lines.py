@@ -1,4 +1,5 @@
-"""YAML loading that remembers where every key and item came from, so errors can name the line."""
+"""YAML loading that remembers where every key and item came from (shaderlab.spec.lines), so
+errors can name the line."""
 from __future__ import annotations
 
 import re
@@ -8,32 +9,14 @@ from typing import Any
 import yaml
 
 from shaderlab.errors import SpecError
-
-
-class LineDict(dict[str, Any]):
-    """A mapping from YAML that knows its own line and the line of each key (1-based)."""
-
-    line: int
-    key_lines: dict[str, int]
-
-    def line_of(self, key: str) -> int:
-        return self.key_lines.get(key, self.line)
-
-
-class LineList(list[Any]):
-    """A sequence from YAML that knows its own line and the line of each item (1-based)."""
-
-    line: int
-    item_lines: list[int]
-
-    def line_of(self, index: int) -> int:
-        return self.item_lines[index] if index < len(self.item_lines) else self.line
-
-
-# A spec is small: a YAML alias bomb ("billion laughs") expands to far more values than this,
-# and the largest shipped spec is a few kilobytes.
-MAX_VALUES = 100_000
-MAX_SPEC_BYTES = 1 << 20
+from shaderlab.spec.lines import MAX_SPEC_BYTES as MAX_SPEC_BYTES
+from shaderlab.spec.lines import (
+    MAX_VALUES,
+    LineDict,
+    LineList,
+    read_spec_bytes,
+    spec_text,
+)
 
 
 class _Loader(yaml.SafeLoader):
@@ -106,16 +89,12 @@ def _parse(text: str) -> Any:
 
 def load_yaml(path: Path) -> Any:
     """Parse ``path``; every failure is a SpecError naming the file and line."""
-    try:
-        text = _read(path)
-    except FileNotFoundError:
-        raise SpecError("file not found", path=str(path), hint="check the path") from None
-    except IsADirectoryError:
-        raise SpecError("is a directory, not a spec file", path=str(path)) from None
-    except UnicodeDecodeError:
-        raise SpecError("not UTF-8 text", path=str(path), hint="save the spec as UTF-8") from None
-    except OSError as error:
-        raise SpecError(f"cannot read: {error.strerror}", path=str(path)) from None
+    return parse_yaml(path, read_spec_bytes(path))
+
+
+def parse_yaml(path: Path, data: bytes) -> Any:
+    """Parse ``data``, the bytes of ``path``; every failure is a SpecError naming the file and line."""
+    text = spec_text(path, data)
     try:
         document = _parse(text)
         _check_size(document)
@@ -138,24 +117,6 @@ def load_yaml(path: Path) -> Any:
     except yaml.YAMLError as error:
         first = str(error).strip().splitlines()[0] if str(error).strip() else "cannot be read"
         raise SpecError(f"invalid YAML: {first}", path=str(path)) from None
-
-
-def _read(path: Path) -> str:
-    """The file's text: a regular file of at most MAX_SPEC_BYTES (a FIFO or /dev/zero would block
-    or never end)."""
-    import stat
-
-    mode = path.stat().st_mode
-    if stat.S_ISDIR(mode):
-        raise IsADirectoryError(path)
-    if not stat.S_ISREG(mode):
-        raise SpecError("not a regular file", path=str(path), hint="give the spec's YAML file")
-    with path.open("rb") as handle:
-        data = handle.read(MAX_SPEC_BYTES + 1)
-    if len(data) > MAX_SPEC_BYTES:
-        raise SpecError(f"larger than {MAX_SPEC_BYTES >> 20} MiB: not a spec", path=str(path),
-                        hint="a spec is a short YAML file; cases are sampled, not listed by the million")
-    return data.decode("utf-8")
 
 
 def _check_size(document: Any) -> None:
