@@ -20,7 +20,8 @@ all alike), best and median of N:
   generated class (benchmarks/bench_grade.py's generator), seconds per part against the plain
   one-case process. Goal: at most 1.0.
 
-``--against CHECKOUT`` times another checkout's one-case check and grade in the same turns.
+``--against CHECKOUT`` times another checkout's one-case check (without bytecode; with it, warm
+and cold compiles) and grade in the same turns.
 
 The commands run with this interpreter's folder first on PATH, as an installed ``shaderlab``
 console script (or an activated environment) runs.
@@ -165,7 +166,15 @@ def main() -> None:
                     "check, bytecode cache": (check, environment(cache, cache=warm), (0,)),
                     "check, bytecode cache, cold compiles": (check, environment(cache, cache=cold), (0,))}
         if args.against is not None:
-            commands[f"check of {args.against}"] = (check, environment(root=args.against.resolve()), (0,))
+            other = args.against.resolve()
+            against_warm, against_cold = work / "compiles-against" / "warm", work / "compiles-against" / "cold"
+            commands[f"check of {args.against}"] = (check, environment(root=other), (0,))
+            commands[f"check of {args.against}, bytecode cache"] = (
+                check, environment(cache, root=other, cache=against_warm), (0,))
+            commands[f"check of {args.against}, bytecode, cold compiles"] = (
+                check, environment(cache, root=other, cache=against_cold), (0,))
+            timed(check, environment(cache, root=other, cache=against_warm))
+            timed(check, environment(cache, root=other, cache=against_cold))
         one = measure(commands, args.repeat)
         for name, seconds in one.items():
             show(name, seconds)
@@ -177,6 +186,11 @@ def main() -> None:
                    one["plain, bytecode cache"], ONE_CASE_GOAL)
         if args.against is not None:
             ratio_line(f"check of {args.against} / plain", one[f"check of {args.against}"], one["plain"],
+                       ONE_CASE_GOAL)
+            ratio_line(f"check of {args.against} / plain, bytecode", one[f"check of {args.against}, bytecode cache"],
+                       one["plain, bytecode cache"], ONE_CASE_GOAL)
+            ratio_line(f"check of {args.against} / plain, bytecode, cold",
+                       one[f"check of {args.against}, bytecode, cold compiles"], one["plain, bytecode cache"],
                        ONE_CASE_GOAL)
         gpu_jobs(work / "one.yaml", args.repeat)
         if not args.no_folder:
