@@ -9,14 +9,13 @@ from typing import Any
 import yaml
 
 from shaderlab.errors import SpecError
+
+# Re-exported for callers that parse YAML anyway (a rubric); modules a warm check imports take
+# them from shaderlab.spec.lines, which imports no yaml.
 from shaderlab.spec.lines import MAX_SPEC_BYTES as MAX_SPEC_BYTES
-from shaderlab.spec.lines import (
-    MAX_VALUES,
-    LineDict,
-    LineList,
-    read_spec_bytes,
-    spec_text,
-)
+from shaderlab.spec.lines import MAX_VALUES, read_spec_bytes, spec_text
+from shaderlab.spec.lines import LineDict as LineDict
+from shaderlab.spec.lines import LineList as LineList
 
 
 class _Loader(yaml.SafeLoader):
