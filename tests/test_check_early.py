@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from cli_helpers import check
 
-from shaderlab.check.early import guess_shaders, settle, start_compiler_early
+from shaderlab.check.early import guess_shaders, start_compiler_early
 from shaderlab.compile import find_compiler, libglslang, memo, project
 from shaderlab.compile.cache import Store
 from shaderlab.compile.check_cache import compile_cached, is_cached
@@ -88,8 +88,7 @@ def test_glslang_starts_only_for_a_compile_the_store_lacks(tmp_path: Path) -> No
     files = [(Stage.FRAGMENT, (tmp_path / "one.frag").resolve())]
     assert not is_cached(store, compiler, files)
     assert start_compiler_early([spec], {}, store, compiler) is True
-    settle()  # what a GPU job's start does first: no thread of glslang's runs at a fork
-    assert not libglslang._BACKGROUND
+    libglslang.wait_for_background()
     memo.clear()
     compile_cached(store, compiler, files, {})
     assert is_cached(store, compiler, files)

@@ -74,21 +74,7 @@ def start_compiler_early(specs: Sequence[Path], overrides: Mapping[Stage, Path],
     from shaderlab.compile.inprocess import prepare_symbol_tables_soon
 
     prepare_symbol_tables_soon(compiler, sources)
-    _STARTED.append(True)
     return True
-
-
-_STARTED: list[bool] = []  # whether this process started the work (then libglslang is loaded)
-
-
-def settle() -> None:
-    """Wait for the work started early, before a fork: a guess that was wrong (the compile was
-    in the store after all) leaves it running past the compile, which waits for it otherwise. A
-    no-op, loading nothing, where nothing was started."""
-    if _STARTED:
-        from shaderlab.compile.libglslang import wait_for_background
-
-        wait_for_background()
 
 
 def _uncached_sources(spec: Path, overrides: Mapping[Stage, Path], store: Store | None,

@@ -294,10 +294,7 @@ def _start(func: Callable[[J], T], job: J, options: CheckOptions) -> Callable[[]
     ``options.workers``), the returned call waits for its outcome."""
     if not options.isolate:
         return lambda: _outcome(lambda: func(job))
-    from shaderlab.check.early import settle
     from shaderlab.sandbox.job import start_isolated
-
-    settle()  # a child or a new worker may be forked now: no thread of glslang's may run
 
     kwargs = {} if options.memory_limit is None else {"memory_limit": options.memory_limit}
     start = start_isolated if options.workers is None else options.workers.submit
