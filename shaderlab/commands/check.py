@@ -168,7 +168,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace, workers: Workers) -> int:
-    from shaderlab.check.early import start_compiler_early
+    from shaderlab.check.run import CheckOptions, check_spec
     from shaderlab.compile import find_compiler
     from shaderlab.report.output import check_target, write_report
 
@@ -185,10 +185,6 @@ def _run(args: argparse.Namespace, workers: Workers) -> int:
 
         check_profile(args.profile)
     store = None if args.no_cache else open_store(specs)
-    # Where a spec's compile is not in the store, glslang starts now, while the checker loads.
-    start_compiler_early(specs, overrides, store, compiler)
-    from shaderlab.check.run import CheckOptions, check_spec
-
     options = CheckOptions(samples=args.samples, seed=args.seed, timeout=args.timeout,
                            examples=args.examples, profile=args.profile, workers=workers, cache=store)
     results = []

@@ -131,9 +131,8 @@ def _compile_for_check(compiler: Compiler, files: Program, options: Options | No
     if not compiler.library or needs_options([path for _, path in files], options):
         return _separately(compiler, files, options)
     from shaderlab.compile.inprocess import compile_once_in_process
-    from shaderlab.compile.libglslang import can_fork, wait_for_background
+    from shaderlab.compile.libglslang import can_fork
 
-    wait_for_background()  # a preparation of the tables begun early (shaderlab.check.early) is no reason not to fork
     if not can_fork():
         return _separately(compiler, files, options)
     if sources is None:

@@ -53,12 +53,6 @@ def compile_cached(store: Store | None, compiler: Compiler, files: Program,
     return compiled
 
 
-def is_cached(store: Store, compiler: Compiler, files: Program, options: Options | None = None) -> bool:
-    """Whether ``store`` holds an entry for compile_cached of these files as they are now."""
-    sources = _sources(files)
-    return sources is not None and store.get(NAMESPACE, _key(store, compiler, files, options, sources)) is not None
-
-
 def _sources(files: Program) -> tuple[bytes, ...] | None:
     """The files' bytes; None where one cannot be read or has an ``#include`` (not cached)."""
     try:
