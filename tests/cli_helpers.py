@@ -29,3 +29,19 @@ def write(folder: Path, files: dict[str, str]) -> None:
     for name, text in files.items():
         (folder / name).parent.mkdir(parents=True, exist_ok=True)
         (folder / name).write_text(text)
+
+
+# A spec with one case of a pass-through fragment shader: the smallest check there is.
+ONE_CASE_FRAGMENT = """#version 430
+flat in vec4 varyingColor;
+out vec4 fragColor;
+void main() { fragColor = varyingColor; }
+"""
+ONE_CASE_SPEC = """name: one case
+fragment: one.frag
+model: passthrough
+samples: 0
+cases:
+  - name: a color
+    varyingColor: [0.9, 0.5, 0.2, 0.5]
+"""

@@ -14,6 +14,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from cli_helpers import ONE_CASE_FRAGMENT, ONE_CASE_SPEC
 
 ROOT = Path(__file__).resolve().parent.parent
 # A runner that trusts every stat at once (the record's RACY_SECONDS is 0): each edit below lands
@@ -433,19 +434,7 @@ def test_an_edit_of_the_same_size_in_the_same_second(project: Path) -> None:
 
 # -- check's cache of compiles ----------------------------------------------------------------
 
-FLAT = """#version 430
-flat in vec4 varyingColor;
-out vec4 fragColor;
-void main() { fragColor = varyingColor; }
-"""
-SPEC = """name: one case
-fragment: one.frag
-model: passthrough
-samples: 0
-cases:
-  - name: a color
-    varyingColor: [0.9, 0.5, 0.2, 0.5]
-"""
+FLAT, SPEC = ONE_CASE_FRAGMENT, ONE_CASE_SPEC
 
 
 def checked(cwd: Path, *args: str) -> Result:

@@ -12,7 +12,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from cli_helpers import check
+from cli_helpers import ONE_CASE_FRAGMENT, ONE_CASE_SPEC, check
 
 import shaderlab.compile.check_cache as check_cache
 from shaderlab.compile import memo, project
@@ -27,19 +27,7 @@ PROGRAM = SPECS / "gouraud_program.yaml"
 VERTEX = SPECS / "gouraud_vertex.yaml"
 WRONG = Path(__file__).parent / "student_shaders" / "wrong" / "phong_no_normalize.frag"
 
-FRAGMENT = """#version 430
-flat in vec4 varyingColor;
-out vec4 fragColor;
-void main() { fragColor = varyingColor; }
-"""
-SPEC = """name: one case
-fragment: one.frag
-model: passthrough
-samples: 0
-cases:
-  - name: a color
-    varyingColor: [0.9, 0.5, 0.2, 0.5]
-"""
+FRAGMENT, SPEC = ONE_CASE_FRAGMENT, ONE_CASE_SPEC
 BROKEN = FRAGMENT.replace("fragColor = varyingColor;", "fragColor = varyingColour;")
 
 
