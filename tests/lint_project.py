@@ -2,6 +2,8 @@
 findings, a broken file, a file with an #include, in every report format."""
 from __future__ import annotations
 
+from pathlib import Path
+
 VERTEX = """#version 330 core
 layout(location = 0) in vec3 position;
 out vec3 vNormal;
@@ -33,3 +35,13 @@ void main() { c = vec4(tint(), 1.0); }
 """
 COMMON = "vec3 tint() { return vec3(1.0); }\n"
 FORMATS = ("text", "json", "sarif", "github", "junit")
+
+
+def write_project(root: Path) -> None:
+    """The project under ``root``: a pyproject.toml (SL204 ignored) and the shaders in shaders/."""
+    (root / "shaders").mkdir(parents=True)
+    (root / "pyproject.toml").write_text('[tool.shaderlab]\nignore = ["SL204"]\n')
+    files = {"phong.vert": VERTEX, "phong.frag": FRAGMENT, "broken.frag": BROKEN,
+             "lit.frag": INCLUDING, "common.inc": COMMON}
+    for name, text in files.items():
+        (root / "shaders" / name).write_text(text)

@@ -11,7 +11,13 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import pytest
-from lint_project import BROKEN, COMMON, FORMATS, FRAGMENT, INCLUDING, VERTEX
+from lint_project import (
+    BROKEN,
+    FORMATS,
+    FRAGMENT,
+    VERTEX,
+    write_project,
+)
 
 import shaderlab.lint.cache as lint_cache
 from shaderlab.cli import main
@@ -35,12 +41,7 @@ def project(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
     """A project (pyproject.toml, a linked pair, a broken file, an #include) linted from its
     folder with the cache on, and the files each run lints (not finds in the cache)."""
     root = tmp_path / "project"
-    (root / "shaders").mkdir(parents=True)
-    (root / "pyproject.toml").write_text('[tool.shaderlab]\nignore = ["SL204"]\n')
-    files = {"phong.vert": VERTEX, "phong.frag": FRAGMENT, "broken.frag": BROKEN,
-             "lit.frag": INCLUDING, "common.inc": COMMON}
-    for name, text in files.items():
-        (root / "shaders" / name).write_text(text)
+    write_project(root)
     monkeypatch.delenv("SHADERLAB_NO_CACHE", raising=False)
     monkeypatch.delenv("SHADERLAB_CACHE_DIR", raising=False)
     # no run's record is trusted (tests/test_lint_record.py tests them): every run here goes

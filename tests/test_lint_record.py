@@ -12,7 +12,15 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from lint_project import BROKEN, COMMON, FORMATS, FRAGMENT, INCLUDING, VERTEX
+from lint_project import (
+    BROKEN,
+    COMMON,
+    FORMATS,
+    FRAGMENT,
+    INCLUDING,
+    VERTEX,
+    write_project,
+)
 
 import shaderlab.commands.lint as lint_command
 from shaderlab.cli import main
@@ -27,12 +35,7 @@ def project(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
     """A project with the cache on, linted from its folder; file times are trusted at once
     (RACY_SECONDS is 0: every edit below lands well after the run that recorded)."""
     root = tmp_path / "project"
-    (root / "shaders").mkdir(parents=True)
-    (root / "pyproject.toml").write_text('[tool.shaderlab]\nignore = ["SL204"]\n')
-    files = {"phong.vert": VERTEX, "phong.frag": FRAGMENT, "broken.frag": BROKEN,
-             "lit.frag": INCLUDING, "common.inc": COMMON}
-    for name, text in files.items():
-        (root / "shaders" / name).write_text(text)
+    write_project(root)
     monkeypatch.delenv("SHADERLAB_NO_CACHE", raising=False)
     monkeypatch.delenv("SHADERLAB_CACHE_DIR", raising=False)
     monkeypatch.setattr(lint_record, "RACY_SECONDS", 0.0)
