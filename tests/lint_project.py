@@ -4,6 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+from cli_helpers import lint
+
+from shaderlab.compile.project import pyprojects_above
+from shaderlab.lint import config as lint_config
+
 VERTEX = """#version 330 core
 layout(location = 0) in vec3 position;
 out vec3 vNormal;
@@ -45,3 +51,12 @@ def write_project(root: Path) -> None:
              "lit.frag": INCLUDING, "common.inc": COMMON}
     for name, text in files.items():
         (root / "shaders" / name).write_text(text)
+
+
+def fresh_lint(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    """``shaderlab lint ARGS`` in this process as a new process would run it: no configuration
+    remembered from a run before."""
+    lint_config._config_in.cache_clear()
+    lint_config._loaded.cache_clear()
+    pyprojects_above.cache_clear()
+    return lint(capsys, *args)

@@ -18,6 +18,7 @@ from lint_project import (
     VERTEX,
     write_project,
 )
+from lint_project import fresh_lint as lint
 
 import shaderlab.lint.cache as lint_cache
 from shaderlab.cli import main
@@ -31,8 +32,6 @@ from shaderlab.compile.cache import (
     common_folder,
     glslang_identity,
 )
-from shaderlab.compile.project import pyprojects_above
-from shaderlab.lint import config as lint_config
 from shaderlab.lint.files import ShaderFile
 
 
@@ -63,18 +62,6 @@ def linted(monkeypatch: pytest.MonkeyPatch) -> list[list[str]]:
 
     monkeypatch.setattr(lint_cache, "lint_planned", spy)
     return runs
-
-
-def lint(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
-    """``shaderlab lint ARGS`` in this process, as a new process would run it (no
-    configuration remembered from a run before)."""
-    lint_config._config_in.cache_clear()
-    lint_config._loaded.cache_clear()
-    pyprojects_above.cache_clear()
-    code = main(["lint", *args])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in out + err
-    return code, out, err
 
 
 def test_a_warm_run_gives_the_cold_runs_bytes_in_every_format(

@@ -21,13 +21,12 @@ from lint_project import (
     VERTEX,
     write_project,
 )
+from lint_project import fresh_lint as lint
 
 import shaderlab.commands.lint as lint_command
 from shaderlab.cli import main
 from shaderlab.commands import lint_record
 from shaderlab.compile import cache as compile_cache
-from shaderlab.compile.project import pyprojects_above
-from shaderlab.lint import config as lint_config
 
 
 @pytest.fixture
@@ -55,17 +54,6 @@ def full(monkeypatch: pytest.MonkeyPatch) -> list[list[str]]:
 
     monkeypatch.setattr(lint_command, "run", spy)
     return runs
-
-
-def lint(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
-    """``shaderlab lint ARGS`` in this process, with no configuration remembered from before."""
-    lint_config._config_in.cache_clear()
-    lint_config._loaded.cache_clear()
-    pyprojects_above.cache_clear()
-    code = main(["lint", *args])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in out + err
-    return code, out, err
 
 
 def uncached(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
