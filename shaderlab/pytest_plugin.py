@@ -9,7 +9,6 @@ values — never a traceback into shaderlab.
 """
 from __future__ import annotations
 
-import os
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -180,14 +179,6 @@ class SpecItem(pytest.Item):
         return self.path, (self.line - 1) if self.line else None, f"{self.path.name}: {self.name}"
 
 
-def _relative_path(path: str) -> str:
-    try:
-        relative = os.path.relpath(path)
-    except ValueError:
-        return path
-    return path if relative.startswith("..") else relative
-
-
 def _verdict(result: Any, kind: str, name: str) -> str | None:
     """The failure text for one item, or None when its part passed."""
     from shaderlab.diagnostics import INTERFACE_NOTES
@@ -195,6 +186,7 @@ def _verdict(result: Any, kind: str, name: str) -> str | None:
         format_failure,
         format_result,
         property_lines,
+        relative,
     )
 
     if kind == "property" and result.reason not in WHOLE_SPEC_REASONS:
@@ -207,7 +199,7 @@ def _verdict(result: Any, kind: str, name: str) -> str | None:
         return None
     if result.reason in WHOLE_SPEC_REASONS or kind == "all":
         return "\n".join(format_result(result))
-    notes = [f"  {_relative_path(d.path)}:{d.line or 1}: {d.code} {d.message}" for d in result.diagnostics
+    notes = [f"  {relative(d.path)}:{d.line or 1}: {d.code} {d.message}" for d in result.diagnostics
              if d.code in INTERFACE_NOTES]
     if kind == "case":
         mine = [f for f in result.failures if f.case == name]

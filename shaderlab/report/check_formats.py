@@ -9,12 +9,13 @@ from typing import Any
 from shaderlab.compare.results import CaseFailure, PropertyResult, SpecResult
 
 
-def _relative(path: str) -> str:
+def relative(path: str) -> str:
+    """``path`` relative to the working folder where it lies below it, else as given."""
     try:
-        relative = os.path.relpath(path)
+        inside = os.path.relpath(path)
     except ValueError:
         return path
-    return path if relative.startswith("..") else relative
+    return path if inside.startswith("..") else inside
 
 
 def format_vector(values: list[float] | float) -> str:
@@ -29,7 +30,7 @@ def format_failure(spec: str, failure: CaseFailure, *, indent: str = "    ", tit
 
     ``cause`` adds the lighting term that likely explains it (the grader's feedback does).
     """
-    where = f" ({_relative(spec)}:{failure.line})" if failure.line else ""
+    where = f" ({relative(spec)}:{failure.line})" if failure.line else ""
     lines = [f"{indent}{title} '{failure.case}'{where}:", *_case_lines(failure, indent + "  ")]
     if cause and failure.explanation:
         lines.append(f"{indent}  likely cause: {failure.explanation}")
@@ -75,7 +76,7 @@ def property_lines(spec: str, prop: PropertyResult, causes: dict[str, str | None
     because = f"; {cause}" if cause else ""
     lines.append(f"    minimal case ({shrunk}{because}):")
     lines += _case_lines(failure.case, "      ")
-    lines.append(f"    to keep it as a case, paste under 'cases:' in {_relative(spec)}:")
+    lines.append(f"    to keep it as a case, paste under 'cases:' in {relative(spec)}:")
     lines += ["    " + line for line in failure.yaml.rstrip("\n").splitlines()]
     return lines
 
@@ -88,18 +89,18 @@ def _properties_note(result: SpecResult) -> str:
 
 
 def _header(result: SpecResult) -> str:
-    shaders = ", ".join(_relative(p) for p in result.shaders.values())
+    shaders = ", ".join(relative(p) for p in result.shaders.values())
     model = f", model {result.model}" if result.model else ""
     if result.passed:
-        return f"PASS {_relative(result.spec)} ({shaders}{model}{_properties_note(result)}): {result.cases} cases"
-    return f"FAIL {_relative(result.spec)} ({shaders}{model}): {result.reason}: {result.message}"
+        return f"PASS {relative(result.spec)} ({shaders}{model}{_properties_note(result)}): {result.cases} cases"
+    return f"FAIL {relative(result.spec)} ({shaders}{model}): {result.reason}: {result.message}"
 
 
 def format_result(result: SpecResult) -> list[str]:
     """One spec's block of the text report: its verdict, findings, and the failing cases."""
     lines = [_header(result)]
     for diagnostic in result.diagnostics:
-        location = f"{_relative(diagnostic.path)}:{diagnostic.line or 1}"
+        location = f"{relative(diagnostic.path)}:{diagnostic.line or 1}"
         if diagnostic.column:
             location += f":{diagnostic.column}"
         lines.append(f"  {location}: {diagnostic.code} {diagnostic.message}")
@@ -132,14 +133,14 @@ def format_text(results: Sequence[SpecResult], errors: Sequence[str] = ()) -> st
 
 def _result_dict(result: SpecResult) -> dict[str, Any]:
     return {
-        "spec": _relative(result.spec), "name": result.name,
-        "shaders": {k: _relative(v) for k, v in result.shaders.items()},
+        "spec": relative(result.spec), "name": result.name,
+        "shaders": {k: relative(v) for k, v in result.shaders.items()},
         "model": result.model, "status": result.status, "reason": result.reason,
         "message": result.message, "cases": result.cases, "failed_cases": result.failed_cases,
         "seconds": round(result.seconds, 4),
         "outputs": [vars(s) for s in result.outputs],
         "failures": [vars(f) for f in result.failures],
-        "diagnostics": [{"path": _relative(d.path), "line": d.line, "column": d.column, "code": d.code,
+        "diagnostics": [{"path": relative(d.path), "line": d.line, "column": d.column, "code": d.code,
                          "severity": d.severity.value, "message": d.message} for d in result.diagnostics],
         "notes": list(result.notes),
         "uniforms": result.uniforms,
@@ -193,7 +194,7 @@ def format_junit(results: Sequence[SpecResult], errors: Sequence[str] = ()) -> s
              f'  <testsuite name="shaderlab check" tests="{len(results) + len(errors)}" '
              f'failures="{failures}" errors="{len(errors)}" time="{total:.3f}">']
     for result in results:
-        name = quoteattr(f"{_relative(result.spec)}")
+        name = quoteattr(f"{relative(result.spec)}")
         lines.append(f'    <testcase classname="shaderlab.check" name={name} time="{result.seconds:.3f}">')
         if not result.passed:
             body = escape(format_text([result]))
