@@ -273,10 +273,18 @@ PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # shaderl
 
 
 def code_identity(store: Store) -> bytes:
-    """shaderlab's version, the interpreter's, and the content of every file of the package."""
-    files = package_tree()[1]
-    head = f"{__version__}\0{sys.version}\0{sys.implementation.cache_tag}\0".encode()
-    return head + _contents_digest(store, files, [os.path.relpath(f, PACKAGE) for f in files])
+    """shaderlab's version, the interpreter's, and the content of every file of the package.
+    Once per process: a process runs the code it imported, whatever its files say later (and
+    a check of a folder asks twice per spec)."""
+    if not _CODE_IDENTITY:
+        files = package_tree()[1]
+        head = f"{__version__}\0{sys.version}\0{sys.implementation.cache_tag}\0".encode()
+        names = [os.path.relpath(f, PACKAGE) for f in files]
+        _CODE_IDENTITY.append(head + _contents_digest(store, files, names))
+    return _CODE_IDENTITY[0]
+
+
+_CODE_IDENTITY: list[bytes] = []  # this process's code_identity, once computed
 
 
 def package_tree() -> tuple[list[str], list[str]]:
